@@ -1,0 +1,1 @@
+"""slipzone.tables: the shipped netCDF tables (package data)."""
