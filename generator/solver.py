@@ -1,0 +1,299 @@
+"""The slip zone at the edge of a complete contact (paper Secs. 4-6).
+
+Problem
+-------
+In the normalised variables of eq. (13), ``x_hat = x/d0`` with
+``d0 = (K_I0/K_II0)**(1/(lambda_II - lambda_I))`` (eq. 12), the dislocation
+density ``B_hat`` of eq. (11) solves eq. (14)::
+
+    (f + g_I) x**(lambda_I-1) + (f + g_II) x**(lambda_II-1)
+        + int_0^c B_hat(xi) k(x/xi) dxi/xi = 0,       0 < x < c_hat,
+
+with ``k = f F_xyy + F_xxy + 1/(rho - 1)`` (PHYSICS.md note 1). Scaling by
+``c_hat`` and splitting the forcing, ``B_hat(c t) = a_I b_I(t) + a_II b_II(t)``
+with ``a_mu = (f + g_mu) c_hat**(mu - 1)`` and ``K b_mu = -t**(mu - 1)`` on
+``(0, 1)``. Each ``b_mu`` is unique once the corner density is integrable
+(``~ t**(lambda_s - 1)``) and has a square-root singularity at ``t = 1`` with
+coefficient ``beta_mu``. The slip zone length is the one ``c_hat`` for which the
+total is bounded there (``a_I beta_I + a_II beta_II = 0``): for any other the
+shear just outside ``c`` is singular and breaks the stick inequality (22), or
+the slip reverses just inside. Hence, with ``c0`` of eq. (27)::
+
+    c/c0 = (beta_I / beta_II)**(1/(lambda_II - lambda_I)),
+
+a function of ``f`` and the edge angle only.
+
+Outputs and normalisations
+--------------------------
+* ``c_hat = c/d0``, ``c0_hat = c0/d0`` (eq. 27), ``c_ratio = c/c0``.
+* ``gamma``: ``K_s = gamma K_I0 d0**(lambda_I - lambda_s)`` where
+  ``N -> K_s x**(lambda_s - 1)`` at the corner (eqs. 24, 25, 29; this is the
+  dimensionally consistent exponent, PHYSICS.md note 10).
+* ``h0_hat``: corner slip ``h(0) = int_0^c B_x dxi`` (eq. 23 as corrected by
+  PHYSICS.md note 4) normalised as ``h0_hat = 2 mu h(0) / (pi (kappa+1) K_I0 d0**lambda_I)``
+  (the normalisation of eq. 11); positive for the outward slip of a 90-degree
+  edge (``h < 0``, ``K_I0 < 0``).
+
+Methods
+-------
+``"wiener-hopf"`` (default): closed form from the factorised Mellin symbol
+(:mod:`.wiener_hopf`); ``"chebyshev"``: the paper's Gauss-Chebyshev scheme
+(eqs. 19-21), kept as the baseline; it does not converge in ``c``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import eigen
+from .kernels_mellin import mellin, symbol
+from .wiener_hopf import factorise
+
+__all__ = ["EdgeSolution", "solve", "c0_hat", "reverse_slip_onset", "METHODS"]
+
+METHODS = ("wiener-hopf", "chebyshev")
+
+
+@dataclass(frozen=True)
+class EdgeSolution:
+    """Slip zone at the edge for one ``f`` and edge angle (normalisations in the module docstring).
+
+    Attributes
+    ----------
+    f : float
+        Signed coefficient of friction (paper Fig. 1b; ``f < 0`` for outward slip).
+    phi_deg : float
+        Punch edge angle, degrees.
+    method : str
+        Solution method; ``n`` its resolution parameter.
+    regime : str
+        ``"slipping"`` or ``"adhered"`` (``|f| >= g_I``: then ``c = 0``, ``gamma = 1``).
+    lambda_s, lambda_I, lambda_II, g_I, g_II : float
+        Eigen-solutions (eqs. 2-4).
+    c0_hat, c_hat, c_ratio : float
+        ``c0/d0`` (eq. 27), ``c/d0`` and ``c/c0``.
+    gamma : float
+        ``K_s / (K_I0 d0**(lambda_I - lambda_s))`` (eqs. 25, 29).
+    h0_hat : float
+        Normalised corner slip (module docstring).
+    error, gamma_error : float
+        Relative error estimates of ``c_ratio`` and ``gamma`` from the method's own
+        convergence (difference to the next finer resolution); ``nan`` where the
+        method has none.
+    converged : bool
+        Whether the error estimate meets the method's tolerance; ``reason`` says why not.
+    x_reverse_hat : float
+        ``x/d0`` beyond which the outer (adhered) field would slip the other way,
+        ``S/N = f``: finite only when ``|f| < |g_II|``; ``inf`` otherwise.
+    """
+
+    f: float
+    phi_deg: float
+    method: str
+    n: int | None
+    regime: str
+    lambda_s: float
+    lambda_I: float
+    lambda_II: float
+    g_I: float
+    g_II: float
+    c0_hat: float
+    c_hat: float
+    c_ratio: float
+    gamma: float
+    h0_hat: float
+    error: float
+    gamma_error: float
+    converged: bool
+    reason: str
+    x_reverse_hat: float
+    details: dict = field(default_factory=dict, repr=False, compare=False)
+
+
+def c0_hat(f: float, w: eigen.Williams) -> float:
+    """First estimate of the slip zone from the adhered field alone, ``c0/d0`` (eq. 27)."""
+    return (-(f + w.g_I) / (f + w.g_II)) ** (1.0 / (w.lambda_II - w.lambda_I))
+
+
+def reverse_slip_onset(f: float, w: eigen.Williams) -> float:
+    """``x/d0`` where the adhered field first reaches ``S/N = f`` (slip the other way).
+
+    From eqs. (1), (3): ``(g_I - f) x**(lambda_I-1) + (g_II - f) x**(lambda_II-1) = 0``,
+    which has a root only when ``f > g_II`` (``|f| < |g_II|`` for ``f < 0``); the
+    slip zone's own field, decaying like ``x**(-1-lambda_I)``, is neglected there.
+    """
+    if f <= w.g_II:
+        return math.inf
+    return (-(w.g_I - f) / (w.g_II - f)) ** (1.0 / (w.lambda_II - w.lambda_I))
+
+
+def _check_f(f: float, phi_deg: float) -> float:
+    try:
+        value = float(f)
+    except (TypeError, ValueError):
+        raise ValueError(f"f must be a real number, got {f!r}") from None
+    if not math.isfinite(value):
+        raise ValueError(f"f={f!r} is not finite; f is the signed coefficient of friction, f < 0 at a slipping edge")
+    w = eigen.williams(phi_deg)
+    if -w.g_I < value < 0.0 or value <= -w.g_I:
+        return value
+    raise ValueError(
+        f"f={value!r}: a slipping edge of angle {phi_deg} deg slips outwards, so f must be negative "
+        f"(f < 0; the edge adheres for f <= -g_I = {-w.g_I:.6f}); pass the signed f of the paper's Fig. 1(b)"
+    )
+
+
+def _derivative(fun, x: float, radius: float, n: int = 32) -> float:
+    """``fun'(x)`` by the trapezoidal rule on a circle: ``mean(fun(z) e**(-i theta)) / radius``,
+    spectrally accurate when ``fun`` is analytic in a disc larger than ``radius``."""
+    theta = 2 * np.pi * np.arange(n) / n
+    z = x + radius * np.exp(1j * theta)
+    return float(np.real(np.mean(fun(z) * np.exp(-1j * theta)))) / radius
+
+
+def _assemble(f: float, w: eigen.Williams, lam_s: float, beta, amp, slip0, m_xyy_s: float):
+    """Totals from the per-forcing quantities ``beta_mu``, ``A_mu``, ``B_mu(0)`` (mu = I, II)."""
+    d_lam = w.lambda_II - w.lambda_I
+    ratio = beta[0] / beta[1]
+    if not ratio > 0:
+        raise ArithmeticError(f"beta_I/beta_II = {ratio} is not positive: no bounded slip zone for f={f}")
+    c_ratio = ratio ** (1.0 / d_lam)
+    c0 = c0_hat(f, w)
+    c = c_ratio * c0
+    a = ((f + w.g_I) * c ** (w.lambda_I - 1.0), (f + w.g_II) * c ** (w.lambda_II - 1.0))
+    corner = a[0] * amp[0] + a[1] * amp[1]
+    gamma = corner * m_xyy_s * c ** (1.0 - lam_s)
+    h0 = c * (a[0] * slip0[0] + a[1] * slip0[1])
+    return c0, c, c_ratio, gamma, h0
+
+
+def _wiener_hopf(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, level: int):
+    line = -0.5 * w.lambda_I
+    step, half = 0.16 / 2**level, 10.0 + 5.0 * level
+
+    def sym(lam):
+        return symbol(lam, f, phi_deg)
+
+    fact = factorise(sym, line, step=step, half_length=half)
+    mus = np.array([w.lambda_I, w.lambda_II])
+    right_mu = fact.right(mus).real
+    right_s, right_0 = fact.right(np.array([lam_s, 0.0])).real
+    near = min(abs(lam_s - w.lambda_I), abs(w.lambda_II - lam_s))
+    dsym_s = _derivative(sym, lam_s, 0.5 * near)
+    dsym_0 = _derivative(sym, 0.0, 0.25 * w.lambda_I)
+    left_s, left_0 = dsym_s / right_s, dsym_0 / right_0  # Lambda_L' at its zeros lambda_s and 0
+    beta = 1.0 / (mus * right_mu)
+    amp = lam_s / (mus * (mus - lam_s) * right_mu * left_s)
+    slip0 = -1.0 / (mus**2 * right_mu * left_0)
+    m_xyy_s = float(np.real(mellin(lam_s, phi_deg)[0]))
+    return _assemble(f, w, lam_s, beta, amp, slip0, m_xyy_s), {"tail": fact.tail}
+
+
+def _barycentric_at(nodes: np.ndarray, values: np.ndarray, x: float) -> np.ndarray:
+    """Polynomial interpolant through ``(nodes, values[:, j])`` evaluated at ``x`` (barycentric form)."""
+    diff = nodes[:, None] - nodes[None, :]
+    np.fill_diagonal(diff, 1.0)
+    log_w = -np.log(np.abs(diff)).sum(axis=1)
+    sign = np.prod(np.sign(diff), axis=1)
+    weights = sign * np.exp(log_w - log_w.max())
+    t = weights / (x - nodes)
+    return (t @ values) / t.sum()
+
+
+def _chebyshev(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, n: int):
+    """The paper's scheme, eqs. (19)-(21), with c from the sign change of the tip density."""
+    i = np.arange(1, n + 1)
+    u = np.cos(2 * np.pi * i / (2 * n + 1))
+    v = np.cos(np.pi * (2 * i - 1) / (2 * n + 1))
+    weight = 2 * np.pi * (1 - u) / (2 * n + 1)
+    rho = (v[:, None] + 1) / (u[None, :] + 1)
+    from .kernels import influence
+
+    inf = influence(rho, phi_deg)
+    g_t = (f * inf.F_xyy + inf.F_xxy) / (u[None, :] + 1) + 1.0 / (v[:, None] - u[None, :])
+    mus = np.array([w.lambda_I, w.lambda_II])
+    rhs = -((v[:, None] + 1) ** (mus[None, :] - 1))
+    phi = np.linalg.solve(g_t * weight[None, :], rhs)
+    tip = _barycentric_at(u, phi, 1.0)
+    # density for c_hat: phi = sum_mu (f + g_mu) (c/2)**(mu-1) phi_mu; bounded tip <=> phi(1) = 0
+    d_lam = w.lambda_II - w.lambda_I
+    c0 = c0_hat(f, w)
+    ratio = tip[0] / tip[1]
+    if not ratio > 0:
+        raise ArithmeticError(f"paper scheme n={n}: tip densities of opposite sign, no slip zone for f={f}")
+    c = 2.0 * ratio ** (1.0 / d_lam)
+    coef = np.array([(f + w.g_I) * (c / 2) ** (w.lambda_I - 1), (f + w.g_II) * (c / 2) ** (w.lambda_II - 1)])
+    dens = phi @ coef
+    # gamma as the paper reads it (eq. 25): N x**(1 - lambda_s) at the collocation point nearest the corner
+    x_near = c * (v[-1] + 1) / 2
+    n_near = x_near ** (w.lambda_I - 1) + x_near ** (w.lambda_II - 1) + np.sum(weight * dens * inf.F_xyy[-1] / (u + 1))
+    gamma = n_near * x_near ** (1 - lam_s)
+    h0 = (c / 2) * np.sum(weight * dens)
+    return (c0, c, c / c0, gamma, h0), {}
+
+
+def _adhered(f: float, phi_deg: float, w: eigen.Williams, method: str, n: int | None) -> EdgeSolution:
+    return EdgeSolution(
+        f, float(phi_deg), method, n, "adhered", w.lambda_I, w.lambda_I, w.lambda_II, w.g_I, w.g_II,
+        0.0, 0.0, math.nan, 1.0, 0.0, 0.0, 0.0, True, f"|f| = {abs(f):.6g} >= g_I = {w.g_I:.6g}: the edge adheres",
+        reverse_slip_onset(f, w),
+    )
+
+
+_TOL = {"wiener-hopf": 1e-9, "chebyshev": 1e-3}
+_DEFAULT_N = {"wiener-hopf": 2, "chebyshev": 300}
+
+
+def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: int | None = None) -> EdgeSolution:
+    """Solve the slip-zone problem at a slipping edge (eqs. 14-29).
+
+    Parameters
+    ----------
+    f : float
+        Signed coefficient of friction of the paper (Fig. 1b): ``f < 0``. For
+        ``f <= -g_I`` the edge adheres and the adhered result is returned.
+    phi_deg : float, default 90
+        Punch edge angle, degrees (any angle of :func:`slipzone.generator.eigen.williams`).
+    method : {"wiener-hopf", "chebyshev"}
+        Solution method (module docstring).
+    n : int, optional
+        Resolution: refinement level of the Wiener-Hopf line integral (default 2),
+        number of Gauss-Chebyshev nodes for the paper's scheme (default 300).
+
+    Returns
+    -------
+    EdgeSolution
+
+    Raises
+    ------
+    ValueError
+        Non-finite or positive ``f``, an edge angle out of range, an unknown method.
+    """
+    if method not in METHODS:
+        raise ValueError(f"method={method!r} is not one of {METHODS}")
+    w = eigen.williams(phi_deg)
+    f = _check_f(f, phi_deg)
+    n = _DEFAULT_N[method] if n is None else int(n)
+    if f <= -w.g_I:
+        return _adhered(f, phi_deg, w, method, n)
+    lam_s = eigen.lambda_s(f, phi_deg)
+    run = {"wiener-hopf": _wiener_hopf, "chebyshev": _chebyshev}[method]
+    (c0, c, c_ratio, gamma, h0), details = run(f, phi_deg, w, lam_s, n)
+    if method == "chebyshev":
+        (_, _, c_ratio2, gamma2, _), _ = run(f, phi_deg, w, lam_s, 2 * n)
+    else:
+        (_, _, c_ratio2, gamma2, _), _ = run(f, phi_deg, w, lam_s, n + 1)
+    error = abs(c_ratio2 - c_ratio) / c_ratio
+    gamma_error = abs(gamma2 - gamma) / abs(gamma)
+    converged = error <= _TOL[method] and gamma_error <= _TOL[method]
+    reason = "" if converged else (
+        f"{method} n={n}: change to the next resolution {error:.2e} (c/c0), {gamma_error:.2e} (gamma) "
+        f"exceeds the tolerance {_TOL[method]:.0e}"
+    )
+    return EdgeSolution(
+        f, float(phi_deg), method, n, "slipping", lam_s, w.lambda_I, w.lambda_II, w.g_I, w.g_II,
+        c0, c, c_ratio, gamma, h0, error, gamma_error, converged, reason, reverse_slip_onset(f, w), details,
+    )

@@ -1,0 +1,112 @@
+"""The slip-zone solver (paper Secs. 4-6)."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize_scalar
+
+from slipzone.generator import eigen, solver
+
+
+@pytest.fixture(scope="module")
+def w90():
+    return eigen.williams(90.0)
+
+
+def test_gamma_tends_to_one_at_the_adhesion_limit(w90):
+    """Sec. 6: at f = -g_I, lambda_s = lambda_I and gamma = 1 (smooth transition to adhesion)."""
+    gaps = [abs(solver.solve(-w90.g_I + d).gamma - 1.0) for d in (1e-2, 1e-3, 1e-4)]
+    assert gaps[0] > gaps[1] > gaps[2]
+    assert gaps[2] < 2e-3
+
+
+def test_gamma_peak_matches_section_6(w90):
+    """Sec. 6: gamma peaks at f = -0.09654, where (lambda_s - lambda_I)/(lambda_II - lambda_I) = 1/2, and
+    there K_s = 1.98 sqrt(K_I0 K_II0). The exponent ratio is 1/2 at -0.09654 to the paper's digits; the
+    converged maximum is so flat (gamma changes by 3e-4 between f = -0.103 and -0.0965) that the
+    paper's coarse scheme could not place it closer than about 0.01 in f: that is the tolerance."""
+    f_half = -0.09654
+    lam_s = eigen.lambda_s(f_half)
+    assert (lam_s - w90.lambda_I) / (w90.lambda_II - w90.lambda_I) == pytest.approx(0.5, abs=1e-4)
+    res = minimize_scalar(lambda f: -solver.solve(f).gamma, bounds=(-0.2, -0.02), method="bounded",
+                          options={"xatol": 1e-6})
+    f_peak, gamma_peak = res.x, -res.fun
+    assert f_peak == pytest.approx(f_half, abs=1e-2)
+    assert solver.solve(f_half).gamma == pytest.approx(gamma_peak, rel=1e-3)
+    assert gamma_peak == pytest.approx(1.98, abs=0.01)
+
+
+def test_gamma_normalisation_is_dimensionally_consistent(w90):
+    """PHYSICS.md note 10: K_s = gamma K_I0 d0**(lambda_I - lambda_s). Where the exponent ratio is 1/2 this
+    must reduce to |K_s| = gamma sqrt(K_I0 K_II0) for any K's of the same sign, as Sec. 6 states."""
+    f = minimize_scalar(lambda f: abs((eigen.lambda_s(f) - w90.lambda_I) / (w90.lambda_II - w90.lambda_I) - 0.5),
+                        bounds=(-0.2, -0.02), method="bounded", options={"xatol": 1e-12}).x
+    s = solver.solve(f)
+    for k1, k2 in ((-2.0, -0.5), (-0.3, -7.0)):
+        d0 = (k1 / k2) ** (1 / (w90.lambda_II - w90.lambda_I))
+        k_s = s.gamma * k1 * d0 ** (w90.lambda_I - s.lambda_s)
+        assert abs(k_s) == pytest.approx(s.gamma * math.sqrt(k1 * k2), rel=1e-9)
+
+
+@pytest.mark.parametrize("f", [-0.5, -0.4, -0.2])
+def test_wiener_hopf_converges(f):
+    """Refining the factorisation line integral leaves c/c0, gamma and h0 unchanged to 1e-10."""
+    ref = solver.solve(f, n=4)
+    for n in (2, 3):
+        s = solver.solve(f, n=n)
+        assert s.converged and s.error < 1e-9
+        assert s.c_ratio == pytest.approx(ref.c_ratio, rel=1e-10)
+        assert s.gamma == pytest.approx(ref.gamma, rel=1e-10)
+        assert s.h0_hat == pytest.approx(ref.h0_hat, rel=1e-10)
+
+
+def test_c_over_c0_is_not_the_papers_2_4():
+    """The converged c/c0 at f = -0.4 (90 deg) is 2.80, not the paper's 2.4 (Sec. 6): the paper's
+    Gauss-Chebyshev scheme drifts upward like 1/ln n and reads 2.4 near n = 300 (see the chebyshev
+    tests). Here it is pinned by the agreement of independent methods, not by the paper's number."""
+    s = solver.solve(-0.4)
+    assert 2.7 < s.c_ratio < 2.9
+    assert abs(s.c_ratio - 2.4) > 0.3
+
+
+def test_slip_zone_grows_towards_low_friction(w90):
+    """c/d0 increases monotonically as |f| falls from g_I (eq. 27 scaled by a slowly varying c/c0)."""
+    c = [solver.solve(f).c_hat for f in (-0.54, -0.5, -0.45, -0.4, -0.3)]
+    assert np.all(np.diff(c) > 0)
+
+
+def test_adhered_regime(w90):
+    """|f| >= g_I: the edge adheres (Sec. 2): c = 0 and K_s = K_I0 (gamma = 1)."""
+    for f in (-w90.g_I, -0.6, -1.5):
+        s = solver.solve(f)
+        assert s.regime == "adhered" and s.c_hat == 0.0 and s.gamma == 1.0 and s.lambda_s == w90.lambda_I
+
+
+def test_other_angle_limits():
+    """At 100 deg the same Sec. 6 limit holds: gamma -> 1 as f -> -g_I."""
+    w = eigen.williams(100.0)
+    assert solver.solve(-w.g_I + 1e-4, 100.0).gamma == pytest.approx(1.0, abs=2e-3)
+
+
+def test_reverse_slip_onset(w90):
+    """For |f| < |g_II| the outer field reaches S/N = f (slip the other way) at a finite x; else never."""
+    assert solver.solve(-0.4).x_reverse_hat == math.inf
+    s = solver.solve(-0.1)
+    x = s.x_reverse_hat
+    ratio = (w90.g_I * x ** (w90.lambda_I - 1) + w90.g_II * x ** (w90.lambda_II - 1)) / (
+        x ** (w90.lambda_I - 1) + x ** (w90.lambda_II - 1)
+    )
+    assert ratio == pytest.approx(-0.1, rel=1e-12)
+    assert x > s.c_hat
+
+
+@pytest.mark.parametrize("f", [float("nan"), float("inf"), 0.1, 0.0, "x"])
+def test_bad_f(f):
+    with pytest.raises(ValueError, match="f"):
+        solver.solve(f)
+
+
+def test_bad_method():
+    with pytest.raises(ValueError, match="method"):
+        solver.solve(-0.4, method="magic")
