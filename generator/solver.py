@@ -37,24 +37,28 @@ Outputs and normalisations
 Methods
 -------
 ``"wiener-hopf"`` (default): closed form from the factorised Mellin symbol
-(:mod:`.wiener_hopf`); ``"chebyshev"``: the paper's Gauss-Chebyshev scheme
-(eqs. 19-21), kept as the baseline; it does not converge in ``c``.
+(:mod:`.wiener_hopf`); ``"hp"``: hp-graded collocation from the influence
+functions alone (:mod:`.hp`), the independent check; ``"chebyshev"``: the
+paper's Gauss-Chebyshev scheme (eqs. 19-21), kept as the baseline; it does not
+converge in ``c``.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
 from . import eigen
 from .kernels_mellin import mellin, symbol
+from . import hp
 from .wiener_hopf import factorise
 
 __all__ = ["EdgeSolution", "solve", "c0_hat", "reverse_slip_onset", "METHODS"]
 
-METHODS = ("wiener-hopf", "chebyshev")
+METHODS = ("wiener-hopf", "hp", "chebyshev")
 
 
 @dataclass(frozen=True)
@@ -154,20 +158,16 @@ def _derivative(fun, x: float, radius: float, n: int = 32) -> float:
     return float(np.real(np.mean(fun(z) * np.exp(-1j * theta)))) / radius
 
 
-def _assemble(f: float, w: eigen.Williams, lam_s: float, beta, amp, slip0, m_xyy_s: float):
-    """Totals from the per-forcing quantities ``beta_mu``, ``A_mu``, ``B_mu(0)`` (mu = I, II)."""
-    d_lam = w.lambda_II - w.lambda_I
+def _slip_zone(f: float, w: eigen.Williams, beta) -> tuple[float, float, float, np.ndarray]:
+    """``c0_hat, c_hat, c/c0`` and the forcing weights ``a_mu`` from the tip coefficients ``beta_mu``."""
     ratio = beta[0] / beta[1]
     if not ratio > 0:
         raise ArithmeticError(f"beta_I/beta_II = {ratio} is not positive: no bounded slip zone for f={f}")
-    c_ratio = ratio ** (1.0 / d_lam)
+    c_ratio = ratio ** (1.0 / (w.lambda_II - w.lambda_I))
     c0 = c0_hat(f, w)
     c = c_ratio * c0
-    a = ((f + w.g_I) * c ** (w.lambda_I - 1.0), (f + w.g_II) * c ** (w.lambda_II - 1.0))
-    corner = a[0] * amp[0] + a[1] * amp[1]
-    gamma = corner * m_xyy_s * c ** (1.0 - lam_s)
-    h0 = c * (a[0] * slip0[0] + a[1] * slip0[1])
-    return c0, c, c_ratio, gamma, h0
+    a = np.array([(f + w.g_I) * c ** (w.lambda_I - 1.0), (f + w.g_II) * c ** (w.lambda_II - 1.0)])
+    return c0, c, c_ratio, a
 
 
 def _wiener_hopf(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, level: int):
@@ -188,8 +188,49 @@ def _wiener_hopf(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, leve
     beta = 1.0 / (mus * right_mu)
     amp = lam_s / (mus * (mus - lam_s) * right_mu * left_s)
     slip0 = -1.0 / (mus**2 * right_mu * left_0)
-    m_xyy_s = float(np.real(mellin(lam_s, phi_deg)[0]))
-    return _assemble(f, w, lam_s, beta, amp, slip0, m_xyy_s), {"tail": fact.tail}
+    c0, c, c_ratio, a = _slip_zone(f, w, beta)
+    # N -> (a . A) M_xyy(lambda_s) t**(lambda_s - 1): the pole of B at lambda_s (eqs. 24, 25)
+    gamma = (a @ amp) * float(np.real(mellin(lam_s, phi_deg)[0])) * c ** (1.0 - lam_s)
+    return (c0, c, c_ratio, gamma, c * (a @ slip0)), {"tail": fact.tail}
+
+
+_HP_GAMMA_DEPTH = 1e-22
+"""Depth ``x/c`` of the plateau of ``N x**(1 - lambda_s)`` read by the hp method."""
+
+
+_HP_NULL_GAP = 1e-8
+"""Largest accepted ratio of the removed singular value to the next (see :mod:`.hp`)."""
+
+
+def _hp_densities(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, degree: int) -> hp.HPSolution:
+    from .kernels import influence
+
+    mesh = hp.HPMesh.graded(lam_s, degree)
+    return hp.solve_densities(f, phi_deg, (w.lambda_I, w.lambda_II), mesh, influence)
+
+
+def _normal_dislocation_part(dens: hp.HPSolution, t: np.ndarray) -> np.ndarray:
+    from .kernels import influence
+
+    return dens.apply(t, lambda rho: influence(rho, dens.phi_deg).F_xyy)
+
+
+def _hp(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, degree: int):
+    """hp collocation: c from beta_mu, gamma from the corner plateau of N (eq. 25)."""
+    dens = _hp_densities(f, phi_deg, w, lam_s, degree)
+    c0, c, c_ratio, a = _slip_zone(f, w, dens.beta)
+    t = np.array([_HP_GAMMA_DEPTH])
+    x = c * t
+    n_hat = x ** (w.lambda_I - 1) + x ** (w.lambda_II - 1) + _normal_dislocation_part(dens, t) @ a
+    gamma = float(n_hat[0] * x[0] ** (1.0 - lam_s))
+    h0 = c * float(dens.tail_integral(np.array([0.0]))[0] @ a)
+    if not dens.null_gap < _HP_NULL_GAP:
+        raise ArithmeticError(
+            f"hp n={degree}: the corner null mode is not separated (singular-value ratio {dens.null_gap:.1e} "
+            f">= {_HP_NULL_GAP:.0e}); the mesh does not resolve the problem"
+        )
+    return (c0, c, c_ratio, gamma, h0), {"densities": dens}
+
 
 
 def _barycentric_at(nodes: np.ndarray, values: np.ndarray, x: float) -> np.ndarray:
@@ -243,8 +284,14 @@ def _adhered(f: float, phi_deg: float, w: eigen.Williams, method: str, n: int | 
     )
 
 
-_TOL = {"wiener-hopf": 1e-9, "chebyshev": 1e-3}
-_DEFAULT_N = {"wiener-hopf": 2, "chebyshev": 300}
+_TOL = {"wiener-hopf": 1e-9, "hp": 1e-7, "chebyshev": 1e-3}
+_DEFAULT_N = {"wiener-hopf": 2, "hp": 12, "chebyshev": 300}
+_RUN = {"wiener-hopf": _wiener_hopf, "hp": _hp, "chebyshev": _chebyshev}
+
+
+def _coarser(method: str, n: int) -> int:
+    """The resolution each method's error estimate compares with."""
+    return {"wiener-hopf": n - 1, "hp": n - 2, "chebyshev": n // 2}[method]
 
 
 def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: int | None = None) -> EdgeSolution:
@@ -257,11 +304,14 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
         ``f <= -g_I`` the edge adheres and the adhered result is returned.
     phi_deg : float, default 90
         Punch edge angle, degrees (any angle of :func:`slipzone.generator.eigen.williams`).
-    method : {"wiener-hopf", "chebyshev"}
+    method : {"wiener-hopf", "hp", "chebyshev"}
         Solution method (module docstring).
     n : int, optional
-        Resolution: refinement level of the Wiener-Hopf line integral (default 2),
-        number of Gauss-Chebyshev nodes for the paper's scheme (default 300).
+        Resolution: refinement level of the Wiener-Hopf line integral (default 2,
+        at least 1), polynomial degree of the hp elements (default 12, at least 4),
+        number of Gauss-Chebyshev nodes of the paper's scheme (default 300).
+        The error estimate compares with level ``n - 1``, degree ``n - 2`` and
+        ``n // 2`` nodes respectively.
 
     Returns
     -------
@@ -274,24 +324,22 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
     """
     if method not in METHODS:
         raise ValueError(f"method={method!r} is not one of {METHODS}")
+    if n is not None and (not isinstance(n, (int, np.integer)) or n < {"wiener-hopf": 1, "hp": 4, "chebyshev": 4}[method]):
+        raise ValueError(f"n={n!r} is not a valid resolution for method {method!r}")
     w = eigen.williams(phi_deg)
     f = _check_f(f, phi_deg)
     n = _DEFAULT_N[method] if n is None else int(n)
     if f <= -w.g_I:
         return _adhered(f, phi_deg, w, method, n)
     lam_s = eigen.lambda_s(f, phi_deg)
-    run = {"wiener-hopf": _wiener_hopf, "chebyshev": _chebyshev}[method]
-    (c0, c, c_ratio, gamma, h0), details = run(f, phi_deg, w, lam_s, n)
-    if method == "chebyshev":
-        (_, _, c_ratio2, gamma2, _), _ = run(f, phi_deg, w, lam_s, 2 * n)
-    else:
-        (_, _, c_ratio2, gamma2, _), _ = run(f, phi_deg, w, lam_s, n + 1)
+    (c0, c, c_ratio, gamma, h0), details = _RUN[method](f, phi_deg, w, lam_s, n)
+    (_, _, c_ratio2, gamma2, _), _ = _RUN[method](f, phi_deg, w, lam_s, _coarser(method, n))
     error = abs(c_ratio2 - c_ratio) / c_ratio
     gamma_error = abs(gamma2 - gamma) / abs(gamma)
     converged = error <= _TOL[method] and gamma_error <= _TOL[method]
     reason = "" if converged else (
-        f"{method} n={n}: change to the next resolution {error:.2e} (c/c0), {gamma_error:.2e} (gamma) "
-        f"exceeds the tolerance {_TOL[method]:.0e}"
+        f"{method} n={n}: change from n={_coarser(method, n)} is {error:.2e} in c/c0 and {gamma_error:.2e} "
+        f"in gamma, above the tolerance {_TOL[method]:.0e}"
     )
     return EdgeSolution(
         f, float(phi_deg), method, n, "slipping", lam_s, w.lambda_I, w.lambda_II, w.g_I, w.g_II,
