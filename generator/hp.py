@@ -184,11 +184,12 @@ def _cauchy_block(mesh: HPMesh, e: int, t: np.ndarray, n_q: int) -> np.ndarray:
         # (1-tau)**(-1/2) [P(tau) - P(t)] / (t - tau) by Gauss-Jacobi, plus P(t) J(t), where with
         # d = 1 - t, L = 1 - lo: J = PV int_0^L s**(-1/2) / (s - d) ds
         #   = ln(|sqrt L - sqrt d| / (sqrt L + sqrt d)) / sqrt d   (d > 0, inside the slip zone)
-        #   = -2 arctan(sqrt(L / -d)) / sqrt(-d)                   (d < 0, beyond it)
+        #   = 2 arctan(sqrt(L / -d)) / sqrt(-d)                    (d < 0, beyond it)
         d, big = 1.0 - tn, np.sqrt(length)
         root = np.sqrt(np.abs(d))
         with np.errstate(divide="ignore", invalid="ignore"):
-            j_t = np.where(d > 0, np.log(np.abs(big - root) / (big + root)) / root, -2.0 * np.arctan(big / root) / root)
+            # |sqrt L - sqrt d| = |t - lo| / (sqrt L + sqrt d), without the cancellation near t = lo
+            j_t = np.where(d > 0, np.log(np.abs(tn - lo) / (big + root) ** 2) / root, 2.0 * np.arctan(big / root) / root)
         diff = basis_q[None, :, :] - basis_t[:, None, :]
         sub = np.einsum("q,kqj->kj", wq, diff / (tn[:, None, None] - tau[None, :, None]))
         out[near] = sub + basis_t * j_t[:, None]

@@ -56,9 +56,80 @@ from .kernels_mellin import mellin, symbol
 from . import hp
 from .wiener_hopf import factorise
 
-__all__ = ["EdgeSolution", "solve", "c0_hat", "reverse_slip_onset", "METHODS"]
+__all__ = ["EdgeFields", "EdgeSolution", "solve", "c0_hat", "reverse_slip_onset", "METHODS"]
 
 METHODS = ("wiener-hopf", "hp", "chebyshev")
+
+
+class EdgeFields:
+    """Interface tractions and slip of an edge with a slip zone ``0 < x_hat < c_hat`` (Fig. 6).
+
+    Normalised as eq. (25) and Fig. 6: ``N_hat = N / (K_I0 d0**(lambda_I - 1))``,
+    ``S_hat = S / (K_I0 d0**(lambda_I - 1))`` (positive in compression and for
+    outward friction, because ``K_I0 < 0``), ``h_hat`` as ``h0_hat`` of
+    :class:`EdgeSolution`, all against ``x_hat = x / d0``. Built from the hp
+    densities of :mod:`.hp` for any ``c_hat`` (the solution's, or another one to
+    see why it is not the solution: the density is then square-root singular at
+    ``c_hat`` with coefficient :attr:`beta`).
+    """
+
+    def __init__(self, dens: hp.HPSolution | None, f: float, w: eigen.Williams, c_hat: float):
+        self._dens, self._f, self._w, self.c_hat = dens, f, w, c_hat
+        self._a = np.array([(f + w.g_I) * c_hat ** (w.lambda_I - 1.0), (f + w.g_II) * c_hat ** (w.lambda_II - 1.0)])
+
+    def at(self, c_hat: float) -> EdgeFields:
+        """The same densities with another slip-zone length (not a solution unless ``beta = 0``)."""
+        return EdgeFields(self._dens, self._f, self._w, c_hat)
+
+    @property
+    def beta(self) -> float:
+        """Coefficient of ``(1 - x/c)**(-1/2)`` in ``B_hat`` at the stick-slip boundary (zero at the solution)."""
+        return 0.0 if self._dens is None else float(self._dens.beta @ self._a)
+
+    def _t(self, x_hat) -> np.ndarray:
+        x = np.atleast_1d(np.asarray(x_hat, dtype=float))
+        if not np.all(np.isfinite(x) & (x > 0)):
+            raise ValueError(f"x_hat must be positive and finite, got {x_hat!r}")
+        t = x / self.c_hat if self.c_hat > 0 else np.full(x.shape, np.inf)
+        # the subtraction of the Cauchy part is singular exactly on element ends: nudge off them
+        if self._dens is not None:
+            on_edge = np.isin(t, self._dens.mesh.edges)
+            t = np.where(on_edge, t * (1 + 1e-12), t)
+        return t
+
+    def _outer(self, x: np.ndarray, g_I: float, g_II: float) -> np.ndarray:
+        w = self._w
+        return g_I * x ** (w.lambda_I - 1) + g_II * x ** (w.lambda_II - 1)
+
+    def N(self, x_hat) -> np.ndarray:
+        """Normalised normal traction (eqs. 7, 25): positive in compression."""
+        x = np.atleast_1d(np.asarray(x_hat, dtype=float))
+        t = self._t(x)
+        out = self._outer(x, 1.0, 1.0)
+        if self._dens is not None:
+            from .kernels import influence
+
+            out = out + self._dens.apply(t, lambda rho: influence(rho, self._dens.phi_deg).F_xyy) @ self._a
+        return out
+
+    def S(self, x_hat) -> np.ndarray:
+        """Normalised shear traction (eqs. 8, 25); ``S_hat = -f N_hat`` in the slip zone."""
+        x = np.atleast_1d(np.asarray(x_hat, dtype=float))
+        t = self._t(x)
+        out = self._outer(x, self._w.g_I, self._w.g_II)
+        if self._dens is not None:
+            from .kernels import influence
+
+            regular = self._dens.apply(t, lambda rho: influence(rho, self._dens.phi_deg).F_xxy)
+            out = out + (regular + self._dens.cauchy(t)) @ self._a
+        return out
+
+    def h(self, x_hat) -> np.ndarray:
+        """Normalised slip ``h_hat(x) = int_x^c B_hat`` (eq. 23, PHYSICS.md note 4); zero in the stick zone."""
+        t = self._t(x_hat)
+        if self._dens is None:
+            return np.zeros(t.shape)
+        return self.c_hat * (self._dens.tail_integral(t) @ self._a)
 
 
 @dataclass(frozen=True)
@@ -115,6 +186,27 @@ class EdgeSolution:
     reason: str
     x_reverse_hat: float
     details: dict = field(default_factory=dict, repr=False, compare=False)
+
+    @cached_property
+    def fields(self) -> EdgeFields:
+        """Tractions and slip along the interface (:class:`EdgeFields`), built on first use."""
+        w = eigen.williams(self.phi_deg)
+        if self.regime == "adhered":
+            return EdgeFields(None, self.f, w, 0.0)
+        dens = self.details.get("densities") or _hp_densities(self.f, self.phi_deg, w, self.lambda_s, _DEFAULT_N["hp"])
+        return EdgeFields(dens, self.f, w, self.c_hat)
+
+    def N(self, x_hat) -> np.ndarray:
+        """Normalised normal traction at ``x_hat`` (see :class:`EdgeFields`)."""
+        return self.fields.N(x_hat)
+
+    def S(self, x_hat) -> np.ndarray:
+        """Normalised shear traction at ``x_hat`` (see :class:`EdgeFields`)."""
+        return self.fields.S(x_hat)
+
+    def h(self, x_hat) -> np.ndarray:
+        """Normalised slip at ``x_hat`` (see :class:`EdgeFields`)."""
+        return self.fields.h(x_hat)
 
 
 def c0_hat(f: float, w: eigen.Williams) -> float:
@@ -233,47 +325,47 @@ def _hp(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, degree: int):
 
 
 
-def _barycentric_at(nodes: np.ndarray, values: np.ndarray, x: float) -> np.ndarray:
-    """Polynomial interpolant through ``(nodes, values[:, j])`` evaluated at ``x`` (barycentric form)."""
-    diff = nodes[:, None] - nodes[None, :]
-    np.fill_diagonal(diff, 1.0)
-    log_w = -np.log(np.abs(diff)).sum(axis=1)
-    sign = np.prod(np.sign(diff), axis=1)
-    weights = sign * np.exp(log_w - log_w.max())
-    t = weights / (x - nodes)
-    return (t @ values) / t.sum()
+_CHEBYSHEV_GAMMA_DEPTH = 0.01
+"""``x/c`` at which the paper's scheme reads ``gamma`` (eq. 25)."""
 
 
 def _chebyshev(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, n: int):
-    """The paper's scheme, eqs. (19)-(21), with c from the sign change of the tip density."""
+    """The paper's scheme, eqs. (19)-(21), with ``c`` chosen by the inequalities (22).
+
+    The weight ``sqrt((1-u)/(1+u))`` makes the density bounded at ``c`` for every
+    ``c``, so (22) must select it. The stick inequality outside ``c`` holds for
+    all ``c`` near the answer; the slip-direction inequality ``sgn h = sgn S``
+    fails at the corner below a critical ``c``, where the corner slip ``h(0)``
+    changes sign. The scheme's ``c`` is that smallest admissible one: ``h(0) = 0``,
+    linear in the two forcings, hence in closed form. ``gamma`` as the paper
+    reads it (eq. 25): ``N x**(1 - lambda_s)`` at ``x/c = 0.01`` (nearer the corner
+    the scheme's spurious corner layer takes over). ``h0_hat`` is zero by this
+    construction.
+    """
+    from .kernels import influence
+
     i = np.arange(1, n + 1)
     u = np.cos(2 * np.pi * i / (2 * n + 1))
     v = np.cos(np.pi * (2 * i - 1) / (2 * n + 1))
     weight = 2 * np.pi * (1 - u) / (2 * n + 1)
-    rho = (v[:, None] + 1) / (u[None, :] + 1)
-    from .kernels import influence
-
-    inf = influence(rho, phi_deg)
+    inf = influence((v[:, None] + 1) / (u[None, :] + 1), phi_deg)
     g_t = (f * inf.F_xyy + inf.F_xxy) / (u[None, :] + 1) + 1.0 / (v[:, None] - u[None, :])
     mus = np.array([w.lambda_I, w.lambda_II])
-    rhs = -((v[:, None] + 1) ** (mus[None, :] - 1))
-    phi = np.linalg.solve(g_t * weight[None, :], rhs)
-    tip = _barycentric_at(u, phi, 1.0)
-    # density for c_hat: phi = sum_mu (f + g_mu) (c/2)**(mu-1) phi_mu; bounded tip <=> phi(1) = 0
-    d_lam = w.lambda_II - w.lambda_I
-    c0 = c0_hat(f, w)
-    ratio = tip[0] / tip[1]
+    phi = np.linalg.solve(g_t * weight[None, :], -((v[:, None] + 1) ** (mus[None, :] - 1)))
+    corner_slip = weight @ phi  # h(0) per forcing, up to the factor c/2
+    ratio = corner_slip[0] / corner_slip[1]
     if not ratio > 0:
-        raise ArithmeticError(f"paper scheme n={n}: tip densities of opposite sign, no slip zone for f={f}")
-    c = 2.0 * ratio ** (1.0 / d_lam)
-    coef = np.array([(f + w.g_I) * (c / 2) ** (w.lambda_I - 1), (f + w.g_II) * (c / 2) ** (w.lambda_II - 1)])
-    dens = phi @ coef
-    # gamma as the paper reads it (eq. 25): N x**(1 - lambda_s) at the collocation point nearest the corner
-    x_near = c * (v[-1] + 1) / 2
-    n_near = x_near ** (w.lambda_I - 1) + x_near ** (w.lambda_II - 1) + np.sum(weight * dens * inf.F_xyy[-1] / (u + 1))
-    gamma = n_near * x_near ** (1 - lam_s)
-    h0 = (c / 2) * np.sum(weight * dens)
-    return (c0, c, c / c0, gamma, h0), {}
+        raise ArithmeticError(f"paper scheme n={n}: corner slips of one sign, no admissible c for f={f}")
+    c0 = c0_hat(f, w)
+    c = 2.0 * c0 * ratio ** (1.0 / (w.lambda_II - w.lambda_I))
+    dens = phi @ np.array([(f + w.g_I) * (c / 2) ** (w.lambda_I - 1), (f + w.g_II) * (c / 2) ** (w.lambda_II - 1)])
+    t = _CHEBYSHEV_GAMMA_DEPTH
+    x = c * t
+    n_x = x ** (w.lambda_I - 1) + x ** (w.lambda_II - 1) + np.sum(
+        weight * dens * influence(t / ((u + 1) / 2), phi_deg).F_xyy / (u + 1)
+    )
+    gamma = n_x * x ** (1 - lam_s)
+    return (c0, c, c / c0, gamma, 0.0), {}
 
 
 def _adhered(f: float, phi_deg: float, w: eigen.Williams, method: str, n: int | None) -> EdgeSolution:

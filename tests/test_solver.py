@@ -110,3 +110,83 @@ def test_bad_f(f):
 def test_bad_method():
     with pytest.raises(ValueError, match="method"):
         solver.solve(-0.4, method="magic")
+
+
+# --- the independent hp method, the paper's scheme, and the inequalities (22) ---------------------
+
+
+@pytest.mark.parametrize(("phi_deg", "f"), [(90.0, -0.5), (90.0, -0.3), (100.0, -0.4)])
+def test_hp_and_wiener_hopf_agree(phi_deg, f):
+    """Two independent converged methods (the factorised Mellin symbol; hp collocation from the influence
+    functions alone) agree to 1e-7 in c/c0 and gamma, and in the corner slip."""
+    wh = solver.solve(f, phi_deg)
+    hp = solver.solve(f, phi_deg, method="hp", n=10)
+    assert hp.converged, hp.reason
+    assert hp.c_ratio == pytest.approx(wh.c_ratio, rel=1e-7)
+    assert hp.gamma == pytest.approx(wh.gamma, rel=1e-7)
+    assert hp.h0_hat == pytest.approx(wh.h0_hat, rel=1e-7)
+
+
+def test_under_resolved_hp_is_flagged():
+    """A coarse hp solve reports converged=False with a reason instead of passing a number off as converged."""
+    s = solver.solve(-0.4, method="hp", n=4)
+    assert not s.converged
+    assert "tolerance" in s.reason
+
+
+def test_paper_scheme_drifts_below_the_converged_value():
+    """Issue 4 / Sec. 6: the paper's Gauss-Chebyshev scheme (eqs. 19-21, c from the inequalities 22) gives
+    c/c0 near the paper's 2.4 at n ~ 300, rising with n (like 1/ln n) and staying below the converged value;
+    it reports itself unconverged."""
+    ref = solver.solve(-0.4).c_ratio
+    drift = [solver.solve(-0.4, method="chebyshev", n=n) for n in (80, 320, 1280)]
+    values = [s.c_ratio for s in drift]
+    assert values[0] < values[1] < values[2] < ref
+    assert drift[1].c_ratio == pytest.approx(2.4, abs=0.05)
+    assert not drift[1].converged
+    # gamma converges much faster than c in that scheme (issue 4), within 1% of the converged value
+    assert drift[2].gamma == pytest.approx(solver.solve(-0.4).gamma, rel=1e-2)
+
+
+@pytest.fixture(scope="module")
+def solved():
+    return solver.solve(-0.4)
+
+
+def test_friction_law_in_the_slip_zone(solved):
+    """Eq. (6): S = -f N everywhere in 0 < x < c, not only at collocation points."""
+    x = solved.c_hat * np.linspace(1e-3, 1 - 1e-3, 97)
+    n, s = solved.N(x), solved.S(x)
+    assert np.max(np.abs(s + solved.f * n) / n) < 1e-8
+
+
+def test_stick_inequality_out_to_100c(solved):
+    """Eq. (22) as corrected (PHYSICS.md note 3): |S| < |f N| on a dense grid in c < x < 100 c,
+    and N compressive (N_hat > 0 because K_I0 < 0)."""
+    x = solved.c_hat * np.logspace(1e-6, 2, 400)
+    n, s = solved.N(x), solved.S(x)
+    assert np.all(n > 0)
+    assert np.all(np.abs(s) < abs(solved.f) * n)
+
+
+def test_slip_has_the_sign_of_friction(solved):
+    """Eq. (22): sgn h = sgn S in the slip zone; the slip is largest at the corner and equals h0_hat."""
+    x = solved.c_hat * np.linspace(1e-4, 1 - 1e-4, 60)
+    h, s = solved.h(x), solved.S(x)
+    assert np.all(np.sign(h) == np.sign(s))
+    assert np.all(np.diff(h) < 0)
+    assert solved.h(1e-12 * solved.c_hat)[0] == pytest.approx(solved.h0_hat, rel=1e-6)
+
+
+@pytest.mark.parametrize("factor", [0.97, 1.03])
+def test_any_other_c_breaks_the_inequalities(solved, factor):
+    """Issue 4: at c a few per cent off, the density is square-root singular at c (beta != 0); too short a
+    slip zone breaks the stick inequality just outside it, too long a one reverses the slip just inside."""
+    other = solved.fields.at(factor * solved.c_hat)
+    c = other.c_hat
+    assert abs(other.beta) > 1e-4
+    if factor < 1:
+        assert abs(other.S(c * (1 + 1e-4))[0]) > abs(solved.f) * other.N(c * (1 + 1e-4))[0]
+    else:
+        assert other.h(c * (1 - 1e-4))[0] * other.S(c * (1 - 1e-4))[0] < 0
+    assert abs(solved.fields.beta) < 1e-9
