@@ -367,6 +367,10 @@ def lambda_s(f, phi_deg: float = 90.0):
             f"f={value!r} has no slipping exponent on the branch for phi_deg={phi_deg}: "
             f"valid range is {branch.f_lo:.12g} < f < {branch.f_hi:.12g}"
         )
+    if f_arr.ndim == 0:
+        # one value: Brent's method on the monotone branch, ~10 evaluations
+        return brentq(lambda lam: sliding_friction(lam, phi_deg) - float(f_arr), branch.lam_lo, branch.lam_hi,
+                      xtol=_XTOL, rtol=4 * np.finfo(float).eps)
     lo = np.full(f_arr.shape, branch.lam_lo)
     hi = np.full(f_arr.shape, branch.lam_hi)
     # Bisection on the monotone branch: robust, vectorised, ~55 halvings to 1e-16.
@@ -377,5 +381,4 @@ def lambda_s(f, phi_deg: float = 90.0):
         lo = np.where(above, lo, mid)
         if np.all(hi - lo <= 2e-16):
             break
-    lam = 0.5 * (lo + hi)
-    return lam if lam.ndim else float(lam)
+    return 0.5 * (lo + hi)

@@ -100,7 +100,7 @@ def test_vectorised_matches_scalar():
     lam = eigen.lambda_s(f)
     assert lam.shape == f.shape
     for fi, li in zip(f.ravel(), lam.ravel()):
-        assert eigen.lambda_s(float(fi)) == li
+        assert eigen.lambda_s(float(fi)) == pytest.approx(li, abs=1e-15)
 
 
 @settings(max_examples=40, deadline=None)
