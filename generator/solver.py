@@ -52,7 +52,7 @@ from functools import cached_property
 import numpy as np
 
 from . import eigen
-from .kernels_mellin import mellin, symbol
+from .kernels import influence, mellin, symbol
 from . import hp
 from .wiener_hopf import factorise
 
@@ -107,9 +107,7 @@ class EdgeFields:
         t = self._t(x)
         out = self._outer(x, 1.0, 1.0)
         if self._dens is not None:
-            from .kernels import influence
-
-            out = out + self._dens.apply(t, lambda rho: influence(rho, self._dens.phi_deg).F_xyy) @ self._a
+            out = out + _normal_dislocation_part(self._dens, t) @ self._a
         return out
 
     def S(self, x_hat) -> np.ndarray:
@@ -118,8 +116,6 @@ class EdgeFields:
         t = self._t(x)
         out = self._outer(x, self._w.g_I, self._w.g_II)
         if self._dens is not None:
-            from .kernels import influence
-
             regular = self._dens.apply(t, lambda rho: influence(rho, self._dens.phi_deg).F_xxy)
             out = out + (regular + self._dens.cauchy(t)) @ self._a
         return out
@@ -156,8 +152,9 @@ class EdgeSolution:
         Normalised corner slip (module docstring).
     error, gamma_error : float
         Relative error estimates of ``c_ratio`` and ``gamma`` from the method's own
-        convergence (difference to the next finer resolution); ``nan`` where the
-        method has none.
+        convergence: the change from the next coarser resolution (an upper bound
+        for the exponentially converging methods; an underestimate for the
+        paper's scheme, which drifts).
     converged : bool
         Whether the error estimate meets the method's tolerance; ``reason`` says why not.
     x_reverse_hat : float
@@ -295,15 +292,11 @@ _HP_NULL_GAP = 1e-8
 
 
 def _hp_densities(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, degree: int) -> hp.HPSolution:
-    from .kernels import influence
-
     mesh = hp.HPMesh.graded(lam_s, degree)
     return hp.solve_densities(f, phi_deg, (w.lambda_I, w.lambda_II), mesh, influence)
 
 
 def _normal_dislocation_part(dens: hp.HPSolution, t: np.ndarray) -> np.ndarray:
-    from .kernels import influence
-
     return dens.apply(t, lambda rho: influence(rho, dens.phi_deg).F_xyy)
 
 
@@ -342,8 +335,6 @@ def _chebyshev(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, n: int
     the scheme's spurious corner layer takes over). ``h0_hat`` is zero by this
     construction.
     """
-    from .kernels import influence
-
     i = np.arange(1, n + 1)
     u = np.cos(2 * np.pi * i / (2 * n + 1))
     v = np.cos(np.pi * (2 * i - 1) / (2 * n + 1))
@@ -424,8 +415,9 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
     if f <= -w.g_I:
         return _adhered(f, phi_deg, w, method, n)
     lam_s = eigen.lambda_s(f, phi_deg)
-    (c0, c, c_ratio, gamma, h0), details = _RUN[method](f, phi_deg, w, lam_s, n)
-    (_, _, c_ratio2, gamma2, _), _ = _RUN[method](f, phi_deg, w, lam_s, _coarser(method, n))
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):  # non-finite results are reported below
+        (c0, c, c_ratio, gamma, h0), details = _RUN[method](f, phi_deg, w, lam_s, n)
+        (_, _, c_ratio2, gamma2, _), _ = _RUN[method](f, phi_deg, w, lam_s, _coarser(method, n))
     error = abs(c_ratio2 - c_ratio) / c_ratio
     gamma_error = abs(gamma2 - gamma) / abs(gamma)
     converged = error <= _TOL[method] and gamma_error <= _TOL[method]
@@ -433,6 +425,12 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
         f"{method} n={n}: change from n={_coarser(method, n)} is {error:.2e} in c/c0 and {gamma_error:.2e} "
         f"in gamma, above the tolerance {_TOL[method]:.0e}"
     )
+    if not all(map(math.isfinite, (c0, c, c_ratio, gamma, h0))):
+        converged = False
+        reason = (
+            f"non-finite result (c0/d0 = {c0:.3g}, c/d0 = {c:.3g}, gamma = {gamma:.3g}): lambda_II - lambda_I = "
+            f"{w.lambda_II - w.lambda_I:.3g} is too small for the d0 normalisation (eq. 12) near the crack limit"
+        )
     return EdgeSolution(
         f, float(phi_deg), method, n, "slipping", lam_s, w.lambda_I, w.lambda_II, w.g_I, w.g_II,
         c0, c, c_ratio, gamma, h0, error, gamma_error, converged, reason, reverse_slip_onset(f, w), details,

@@ -190,3 +190,11 @@ def test_any_other_c_breaks_the_inequalities(solved, factor):
     else:
         assert other.h(c * (1 - 1e-4))[0] * other.S(c * (1 - 1e-4))[0] < 0
     assert abs(solved.fields.beta) < 1e-9
+
+
+def test_crack_limit_is_reported_not_returned():
+    """Near 180 deg lambda_II - lambda_I -> 0 and the d0 normalisation (eq. 12) breaks down: the solver says
+    so (converged=False with the reason) instead of returning nan as if it were a number."""
+    s = solver.solve(-0.002, 179.0)
+    assert not s.converged
+    assert "non-finite" in s.reason
