@@ -120,6 +120,28 @@ class EdgeFields:
             out = out + (regular + self._dens.cauchy(t)) @ self._a
         return out
 
+    def reverse_slip_onset(self, x_estimate: float) -> float:
+        """``x_hat > c_hat`` where ``S/N`` first reaches ``f`` (reverse slip), with the slip zone's own field.
+
+        Searched on a geometric grid from ``c_hat`` to ``3 x_estimate`` (the
+        outer-field estimate of :func:`reverse_slip_onset`), refined by Brent's
+        method; ``inf`` when there is no crossing there.
+        """
+        from scipy.optimize import brentq
+
+        if not math.isfinite(x_estimate):
+            return math.inf
+
+        def excess(x: float) -> float:
+            return float(self.S(x)[0] / self.N(x)[0] - self._f)
+
+        grid = np.geomspace(self.c_hat * (1 + 1e-6), 3 * x_estimate, 64)
+        values = (self.S(grid) / self.N(grid)) - self._f
+        cross = np.flatnonzero(np.diff(np.sign(values)) != 0)
+        if cross.size == 0:
+            return math.inf
+        return brentq(excess, grid[cross[0]], grid[cross[0] + 1], xtol=1e-12 * grid[cross[0]])
+
     def h(self, x_hat) -> np.ndarray:
         """Normalised slip ``h_hat(x) = int_x^c B_hat`` (eq. 23, PHYSICS.md note 4); zero in the stick zone."""
         t = self._t(x_hat)
@@ -159,7 +181,10 @@ class EdgeSolution:
         Whether the error estimate meets the method's tolerance; ``reason`` says why not.
     x_reverse_hat : float
         ``x/d0`` beyond which the outer (adhered) field would slip the other way,
-        ``S/N = f``: finite only when ``|f| < |g_II|``; ``inf`` otherwise.
+        ``S/N = f``: finite only when ``|f| < |g_II|``; ``inf`` otherwise. From the
+        outer field alone (:func:`reverse_slip_onset`); with the slip zone's own
+        field (``fields.reverse_slip_onset``) it moves out by 3e-6, 5e-4, 9e-3 and
+        0.12 (relative) at ``f = -0.2, -0.15, -0.1, -0.05`` (90 deg).
     """
 
     f: float
@@ -200,6 +225,28 @@ class EdgeSolution:
     def S(self, x_hat) -> np.ndarray:
         """Normalised shear traction at ``x_hat`` (see :class:`EdgeFields`)."""
         return self.fields.S(x_hat)
+
+    def reverse_slip_onset(self, x_estimate: float) -> float:
+        """``x_hat > c_hat`` where ``S/N`` first reaches ``f`` (reverse slip), with the slip zone's own field.
+
+        Searched on a geometric grid from ``c_hat`` to ``3 x_estimate`` (the
+        outer-field estimate of :func:`reverse_slip_onset`), refined by Brent's
+        method; ``inf`` when there is no crossing there.
+        """
+        from scipy.optimize import brentq
+
+        if not math.isfinite(x_estimate):
+            return math.inf
+
+        def excess(x: float) -> float:
+            return float(self.S(x)[0] / self.N(x)[0] - self._f)
+
+        grid = np.geomspace(self.c_hat * (1 + 1e-6), 3 * x_estimate, 64)
+        values = (self.S(grid) / self.N(grid)) - self._f
+        cross = np.flatnonzero(np.diff(np.sign(values)) != 0)
+        if cross.size == 0:
+            return math.inf
+        return brentq(excess, grid[cross[0]], grid[cross[0] + 1], xtol=1e-12 * grid[cross[0]])
 
     def h(self, x_hat) -> np.ndarray:
         """Normalised slip at ``x_hat`` (see :class:`EdgeFields`)."""

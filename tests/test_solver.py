@@ -198,3 +198,14 @@ def test_crack_limit_is_reported_not_returned():
     s = solver.solve(-0.002, 179.0)
     assert not s.converged
     assert "non-finite" in s.reason
+
+
+def test_reverse_slip_estimate_against_full_field():
+    """The outer-field estimate of the reverse-slip onset (|f| < |g_II|) against the root of S/N = f with the
+    slip zone's own field included: 1% at f = -0.1 at 90 deg, where c/x_reverse is already 0.07."""
+    s = solver.solve(-0.1)
+    exact = s.fields.reverse_slip_onset(s.x_reverse_hat)
+    assert exact == pytest.approx(s.x_reverse_hat, rel=1e-2)
+    assert exact > s.x_reverse_hat
+    ratio = s.S(exact) / s.N(exact)
+    assert ratio[0] == pytest.approx(-0.1, abs=1e-9)
