@@ -7,6 +7,8 @@ Each subcommand imports what it needs only when it runs, so that
 from __future__ import annotations
 
 import argparse
+import json
+import math
 import sys
 from importlib.metadata import version
 
@@ -30,6 +32,75 @@ def _eigen(args: argparse.Namespace) -> int:
     return 0
 
 
+def _num(value: float):
+    """JSON-safe number: NaN -> None, +-inf -> "inf"/"-inf"."""
+    if math.isnan(value):
+        return None
+    return value if math.isfinite(value) else ("inf" if value > 0 else "-inf")
+
+
+def _check(args: argparse.Namespace) -> int:
+    from slipzone.lookup import square_block
+
+    dimensional = [v is not None for v in (args.P, args.Q, args.a)]
+    if args.Q_over_P is not None:
+        if any(dimensional):
+            raise ValueError("give either --Q-over-P or all of --P --Q --a, not both")
+        P, Q, a = 1.0, args.Q_over_P, 1.0
+    elif all(dimensional):
+        P, Q, a = args.P, args.Q, args.a
+    else:
+        raise ValueError("give --Q-over-P, or all three of --P --Q --a")
+    res = square_block(args.friction, P, Q, a)
+    rows = []
+    for e in res.edges:
+        role = "growing" if e.grows else ("receding" if e.history_dependent else "-")
+        rows.append({
+            "edge": e.name, "role": role, "regime": e.regime, "c_over_a": e.c_over_a, "K_s_hat": e.K_s_hat,
+            "c_over_a_proportional": e.c_over_a_proportional, "K_s_hat_proportional": e.K_s_hat_proportional,
+            "c_over_a_P_first": e.c_over_a_P_first, "history_dependent": e.history_dependent, "reason": e.reason,
+            "notes": list(e.state.notes) if e.state is not None else [],
+        })
+    if args.json:
+        out = {"friction": res.friction, "P": P, "Q": Q, "a": a, "Q_over_P": Q / P,
+               "Q_over_fP": Q / (-res.friction * P), "growing": res.growing,
+               "calibration": res.calibration.to_dict(),
+               "edges": [{k: (_num(v) if isinstance(v, float) else v) for k, v in r.items()} for r in rows]}
+        print(json.dumps(out, indent=2))
+        return 0
+    print("slipzone check: square block of side 2a (paper Fig. 3), calibration of eq. (5)")
+    print(f"  friction |f| = {res.friction:g}, P = {P:g}, Q = {Q:g}, a = {a:g}, Q/P = {Q / P:g}, "
+          f"Q/(fP) = {Q / (-res.friction * P):g} (paper's signed f = -|f|, Figs. 8, 9)")
+    print("  Q signed as in eq. (5): Q < 0 (Q/(fP) > 0) grows edge A, Q > 0 grows edge B (its mirror)")
+    print(f"  {'edge':4s} {'role':9s} {'regime':20s} {'c/a':>12s} {'K_s a^(ls-1)/(P/2a)':>20s}")
+    for r in rows:
+        c = "history" if r["history_dependent"] else f"{r['c_over_a']:.6g}"
+        k = "history" if r["history_dependent"] else f"{r['K_s_hat']:.6g}"
+        print(f"  {r['edge']:4s} {r['role']:9s} {r['regime']:20s} {c:>12s} {k:>20s}")
+    for r in rows:
+        print(f"  {r['edge']}: {r['reason']}")
+        for note in r["notes"]:
+            print(f"     note: {note}")
+    return 0
+
+
+def _generate(args: argparse.Namespace) -> int:
+    from .table_edge import EdgeGrid
+    from .tables import generate
+
+    defaults = EdgeGrid()
+    grid = EdgeGrid(
+        phi_degs=tuple(args.phi_deg) if args.phi_deg else defaults.phi_degs,
+        n_nodes=args.n_nodes if args.n_nodes is not None else defaults.n_nodes,
+        friction_min=args.friction_min if args.friction_min is not None else defaults.friction_min,
+    )
+    hashes = generate(args.out, edge_grid=grid, workers=args.workers,
+                      progress=False if args.no_progress else None, command=["slipzone", *sys.argv[1:]])
+    for name, digest in hashes.items():
+        print(f"wrote {name}: {digest}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with every subcommand."""
     parser = argparse.ArgumentParser(prog="slipzone", description=__doc__.splitlines()[0])
@@ -38,6 +109,22 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("eigen", help="Williams and slipping eigen-solutions for an edge angle")
     p.add_argument("--phi-deg", type=float, default=90.0, help="punch edge angle in degrees (default 90)")
     p.set_defaults(run=_eigen)
+    p = sub.add_parser("check", help="both edges of the square block (paper Fig. 3) from the shipped tables")
+    p.add_argument("--friction", type=float, required=True, help="coefficient of friction |f| > 0")
+    p.add_argument("--Q-over-P", dest="Q_over_P", type=float, help="shear over normal load (dimensionless run)")
+    p.add_argument("--P", type=float, help="normal load per unit thickness, > 0")
+    p.add_argument("--Q", type=float, help="shear load per unit thickness, signed as in eq. (5)")
+    p.add_argument("--a", type=float, help="half-width of the block, > 0")
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.set_defaults(run=_check)
+    p = sub.add_parser("generate", help="regenerate tables/edge.nc and tables/square_block.nc from the solver")
+    p.add_argument("--out", help="output directory (default: the package's tables)")
+    p.add_argument("--workers", type=int, default=1, help="solver processes (default 1)")
+    p.add_argument("--phi-deg", type=float, action="append", help="edge angle (repeat; default the shipped set)")
+    p.add_argument("--n-nodes", type=int, help="nodes in f per angle (default the shipped setting)")
+    p.add_argument("--friction-min", type=float, help="smallest tabulated |f| (default the shipped setting)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(run=_generate)
     return parser
 
 

@@ -466,7 +466,9 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
         (c0, c, c_ratio, gamma, h0), details = _RUN[method](f, phi_deg, w, lam_s, n)
         (_, _, c_ratio2, gamma2, _), _ = _RUN[method](f, phi_deg, w, lam_s, _coarser(method, n))
     error = abs(c_ratio2 - c_ratio) / c_ratio
-    gamma_error = abs(gamma2 - gamma) / abs(gamma)
+    # Near the adhesion limit gamma is a product of (f + g_I) and 1/(lambda_I - lambda_s), both -> 0: the
+    # rounding of lambda_s (1e-16 absolute) then limits gamma to eps / |lambda_s - lambda_I| relative.
+    gamma_error = max(abs(gamma2 - gamma) / abs(gamma), np.finfo(float).eps / abs(lam_s - w.lambda_I))
     converged = error <= _TOL[method] and gamma_error <= _TOL[method]
     reason = "" if converged else (
         f"{method} n={n}: change from n={_coarser(method, n)} is {error:.2e} in c/c0 and {gamma_error:.2e} "

@@ -209,3 +209,14 @@ def test_reverse_slip_estimate_against_full_field():
     assert exact > s.x_reverse_hat
     ratio = s.S(exact) / s.N(exact)
     assert ratio[0] == pytest.approx(-0.1, abs=1e-9)
+
+
+def test_gamma_error_reports_the_adhesion_limit_conditioning(w90):
+    """Very close to f = -g_I gamma is a 0 x infinity product limited by the rounding of lambda_s: the error
+    estimate says so (it grows like eps/(lambda_s - lambda_I)) and the hp method bounds the true difference."""
+    f = -w90.g_I + 1e-10
+    s = solver.solve(f)
+    hp = solver.solve(f, method="hp", n=10)
+    assert abs(hp.gamma / s.gamma - 1) < s.gamma_error + hp.gamma_error
+    assert s.gamma_error > 1e-7
+    assert not s.converged

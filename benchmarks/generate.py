@@ -1,0 +1,38 @@
+"""Time ``slipzone generate`` at the default settings and check it reproduces the shipped tables.
+
+Run: ``OMP_NUM_THREADS=1 python benchmarks/generate.py [--workers N]``
+
+Writes into a temporary directory (the shipped tables are not touched) and
+compares the content hashes with those of ``slipzone/tables/*.nc``: equal
+hashes mean the shipped tables are exactly what the generator writes now
+(deterministic output, independent of the number of workers).
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+
+from slipzone.generator.tables import generate
+from slipzone.lookup import load, load_square_block
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--workers", type=int, default=1)
+    args = parser.parse_args()
+    shipped = {"edge.nc": load().table.attrs["content_hash"],
+               "square_block.nc": load_square_block().attrs["content_hash"]}
+    with tempfile.TemporaryDirectory() as out:
+        start = time.perf_counter()
+        hashes = generate(out, workers=args.workers, progress=False)
+        elapsed = time.perf_counter() - start
+    print(f"generate, default settings, workers={args.workers}: {elapsed:.1f} s")
+    for name, digest in hashes.items():
+        same = "identical to shipped" if digest == shipped[name] else f"DIFFERS from shipped {shipped[name]}"
+        print(f"  {name}: {digest} ({same})")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,366 @@
+"""Adhered-edge calibration of a geometry: loads to generalised intensities (eq. 5).
+
+Every design answer goes through the two adhered intensities ``K_I0``,
+``K_II0`` of the contact corner (paper, eqs. 1 and 3):
+
+``N(x) = K_I0 x**(lambda_I - 1) + K_II0 x**(lambda_II - 1)``,
+``S(x) = g_I K_I0 x**(lambda_I - 1) + g_II K_II0 x**(lambda_II - 1)``,
+
+with ``x`` the distance from the corner along the interface into the contact,
+``N = sigma_yy`` (negative in compression) and ``S = sigma_xy`` in the corner
+frame (``y`` into the punch; the frame of ``slipzone.generator.wedge``). A
+:class:`Calibration` holds the linear map from the applied loads to these, for
+one corner, laid out as the paper's eq. (5).
+
+Load conventions (per unit thickness): ``P > 0`` is the compressive normal
+load (pressing the punch onto the half-plane); ``Q`` is the shear force on the
+punch in the global ``+X`` direction, pointing from the *trailing* corner to
+the *leading* corner, with its line of action in the interface (no net moment
+about the contact centre); ``a`` is half the contact width.
+
+Pure numpy and the standard library (this is runtime code).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Calibration", "FitResult"]
+
+_PAPER_SOURCE = (
+    "paper eq. (5): FE model with 0.002a corner elements (700 elements along the contact); "
+    "lambda and g from the paper's Sec. 2. Not reproduced by slipzone's converged adhered model "
+    "(see slipzone.generator.calibrate): use for comparison only"
+)
+
+
+_BIAS_MARGIN = 1.5
+
+# Williams data of the 90-degree edge (slipzone.generator.eigen.williams(90), to 1e-15;
+# the lookup cannot import the generator). Paper, Sec. 2: 0.5445, 0.9085, 0.543, -0.219.
+_LAMBDA_I_90 = 0.544483736782464
+_LAMBDA_II_90 = 0.9085291898460988
+_G_I_90 = 0.5430755788367364
+_G_II_90 = -0.21892323624878052
+_SQUARE_SOURCE = (
+    "slipzone.generator.calibrate (benchmarks/calibrate.py): adhered P2 FE model of the square block, "
+    "gradings (0.4, 0.28, 0.2), h_min = 1e-6 a, exact half-plane far field (Flamant + couple + shear dipole) "
+    "at R = 89.4 a, interaction integral over 5 annuli 0.01a..0.4a; uncertainty = max(contour spread, "
+    "last level change, change with R/2) over both corners"
+)
+
+
+def _finite(name: str, value) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{name}={value!r} must be finite")
+    return v
+
+
+def _matrix(name: str, value, allow_none: bool = False):
+    if value is None and allow_none:
+        return None
+    m = np.array(value, dtype=float)
+    if m.shape != (2, 2) or not np.all(np.isfinite(m)):
+        raise ValueError(f"{name} must be a finite 2x2 array, got {value!r}")
+    m.setflags(write=False)
+    return m
+
+
+@dataclass(frozen=True)
+class FitResult:
+    """Least-squares fit of the adhered asymptote (eqs. 1, 3) over a window.
+
+    Attributes
+    ----------
+    K_I0, K_II0 : float
+        Fitted intensities (units of ``N`` times length**(1 - lambda)).
+    residual : float
+        RMS of the weighted residual over RMS of the weighted data (weights in
+        :meth:`Calibration.fit`); 0 for data that are exactly eqs. (1), (3).
+    bias_I, bias_II : float
+        Estimated window bias of ``K_I0`` (``K_II0``). Higher-order terms of the
+        corner field, which eqs. (1), (3) leave out, move the fitted values
+        with the window, and so do data errors next to the corner. The fit is
+        repeated with the upper end pulled in once and twice by
+        ``s = (x_max/x_min)**(1/4)`` and with the lower end pushed out once.
+        The estimate is the larger of (a) the largest change from the full
+        window and (b) where the two upper-end changes grow geometrically
+        (``q = d_outer/d_inner > 1``, as a power-law term makes them), the
+        Richardson error of the full window ``|d_outer| q/(q - 1)``; the value
+        reported is 1.5 times that (a margin for the power-law assumption).
+    window : tuple of float
+        The ``(x_min, x_max)`` used.
+    n_points : int
+        Number of samples in the window.
+    """
+
+    K_I0: float
+    K_II0: float
+    residual: float
+    bias_I: float
+    bias_II: float
+    window: tuple
+    n_points: int
+
+
+@dataclass(frozen=True, eq=False)
+class Calibration:
+    """Loads-to-intensities map of one adhered contact corner (paper, eq. 5).
+
+    Attributes
+    ----------
+    matrix : numpy.ndarray
+        ``2x2``, eq. (5) layout: rows ``K_I0 a**(lambda_I - 1)`` and
+        ``K_II0 a**(lambda_II - 1)``; columns per unit ``P/2a`` and ``Q/2a``.
+    phi_deg : float
+        Punch edge angle at this corner, degrees.
+    lambda_I, lambda_II : float
+        Williams exponents (eq. 2).
+    g_I, g_II : float
+        Interface shear ratios of the modes (eq. 3), corner frame.
+    uncertainty : numpy.ndarray or None
+        ``2x2`` absolute uncertainty of ``matrix`` (same layout), or None if unknown.
+    corner : str
+        Which corner: ``"trailing"`` (behind a positive ``Q``: ``Q`` points
+        along this corner's ``+x``, into the contact), ``"leading"`` (``Q``
+        along its ``-x``), or free text.
+    source : str
+        Who computed it and how.
+    """
+
+    matrix: np.ndarray
+    phi_deg: float
+    lambda_I: float
+    lambda_II: float
+    g_I: float
+    g_II: float
+    uncertainty: np.ndarray | None = None
+    corner: str = "trailing"
+    source: str = ""
+
+    def __post_init__(self):
+        object.__setattr__(self, "matrix", _matrix("matrix", self.matrix))
+        object.__setattr__(self, "uncertainty", _matrix("uncertainty", self.uncertainty, allow_none=True))
+        for name in ("phi_deg", "lambda_I", "lambda_II", "g_I", "g_II"):
+            object.__setattr__(self, name, _finite(name, getattr(self, name)))
+        if not (0.0 < self.phi_deg < 180.0):
+            raise ValueError(f"phi_deg={self.phi_deg!r} must lie in 0 < phi_deg < 180")
+        if not (0.0 < self.lambda_I < self.lambda_II < 1.0):
+            raise ValueError(
+                f"need 0 < lambda_I < lambda_II < 1, got lambda_I={self.lambda_I!r}, lambda_II={self.lambda_II!r}"
+            )
+        if not isinstance(self.corner, str) or not isinstance(self.source, str):
+            raise ValueError(f"corner and source must be strings, got {self.corner!r}, {self.source!r}")
+
+    def intensities(self, P: float, Q: float, a: float) -> tuple[float, float]:
+        """Adhered intensities ``(K_I0, K_II0)`` for applied loads (eq. 5).
+
+        Parameters
+        ----------
+        P : float
+            Normal load per unit thickness, ``P > 0`` compressive.
+        Q : float
+            Shear load per unit thickness on the punch, ``+X`` (from the trailing
+            to the leading corner), line of action in the interface.
+        a : float
+            Half the contact width, ``a > 0``.
+
+        Returns
+        -------
+        tuple of float
+            ``K_I0`` (units of stress times length**(1 - lambda_I)) and ``K_II0``.
+
+        Raises
+        ------
+        ValueError
+            For non-finite loads, ``P <= 0`` or ``a <= 0``.
+        """
+        P, Q, a = _finite("P", P), _finite("Q", Q), _finite("a", a)
+        if P <= 0.0:
+            raise ValueError(f"P={P!r} must be > 0 (compressive normal load)")
+        if a <= 0.0:
+            raise ValueError(f"a={a!r} must be > 0 (half the contact width)")
+        k = self.matrix @ np.array([P, Q]) / (2.0 * a)
+        return float(k[0] * a ** (1.0 - self.lambda_I)), float(k[1] * a ** (1.0 - self.lambda_II))
+
+    @classmethod
+    def square_block(cls, corner: str = "trailing") -> "Calibration":
+        """slipzone's calibration of the paper's square block (Fig. 3): the default.
+
+        Computed by ``benchmarks/calibrate.py`` (``slipzone.generator.calibrate``,
+        adhered P2 model, three mesh levels, exact far field at ``R = 89a``,
+        interaction integral); checked against a fresh computation in
+        ``tests/test_calibrate.py``. The two corners are mirror images: equal
+        ``P`` columns, opposite ``Q`` columns. Compared with :meth:`paper_eq5`
+        the entries are about twice the paper's: the paper's match ours per
+        ``P/a``, ``Q/a`` to 2.4, 3.8, 7.1 and 0.2 %, and a model with a clamped
+        arc at ``R`` of about 16-20a (instead of the exact far field) matches its
+        ``P`` column to 1 % (``benchmarks/calibrate.py``).
+
+        Parameters
+        ----------
+        corner : {"trailing", "leading"}
+            Trailing: ``X = -a``, behind a positive ``Q``; leading: ``X = +a``.
+        """
+        if corner not in ("trailing", "leading"):
+            raise ValueError(f"corner={corner!r} must be 'trailing' or 'leading'")
+        sign = 1.0 if corner == "trailing" else -1.0
+        return cls(
+            matrix=np.array([[-0.321699, sign * 0.372104], [-0.242799, sign * -0.549114]]),
+            phi_deg=90.0,
+            lambda_I=_LAMBDA_I_90,
+            lambda_II=_LAMBDA_II_90,
+            g_I=_G_I_90,
+            g_II=_G_II_90,
+            uncertainty=np.array([[4e-6, 6e-6], [8e-6, 3.1e-5]]),
+            corner=corner,
+            source=_SQUARE_SOURCE,
+        )
+
+    @classmethod
+    def paper_eq5(cls) -> "Calibration":
+        """The square block's matrix as printed in the paper, eq. (5).
+
+        90-degree edge, ``lambda_I = 0.5445``, ``lambda_II = 0.9085``,
+        ``g_I = 0.543``, ``g_II = -0.219`` (paper, Sec. 2). The paper does not
+        say which corner; its signs match slipzone's *trailing* corner. The
+        matrix does not reproduce (``slipzone.generator.calibrate``): its level
+        is that of ``P/a``, ``Q/a`` rather than ``P/2a``, ``Q/2a``, and its
+        ``K_I0/K_II0`` under ``P`` (1.208 against 1.325) is what a truncated
+        model with a clamped boundary or a naive fit of eqs. (1), (3) over
+        ``0.002a..0.1a`` gives. It is kept for comparison.
+        """
+        return cls(
+            matrix=np.array([[-0.157, 0.179], [-0.130, -0.274]]),
+            phi_deg=90.0,
+            lambda_I=0.5445,
+            lambda_II=0.9085,
+            g_I=0.543,
+            g_II=-0.219,
+            uncertainty=None,
+            corner="trailing",
+            source=_PAPER_SOURCE,
+        )
+
+    @classmethod
+    def fit(
+        cls,
+        x,
+        N,
+        S,
+        phi_deg: float,
+        lambda_I: float,
+        lambda_II: float,
+        g_I: float,
+        g_II: float,
+        window: tuple[float, float],
+    ) -> FitResult:
+        """Least-squares fit of eqs. (1) and (3) to adhered interface tractions.
+
+        For a user with tractions exported from their own adhered model. Both
+        equations are fitted together over ``x_min <= x <= x_max``; each
+        equation is weighted by ``x**(1 - lambda_I)`` so that the dominant term
+        is of order one across the window.
+
+        Parameters
+        ----------
+        x : array_like
+            Distance from the corner into the contact, ``x > 0``.
+        N, S : array_like
+            Normal and shear interface tractions at ``x`` in the corner frame
+            (``N`` negative in compression; ``S = sigma_xy`` with ``y`` into the punch).
+        phi_deg, lambda_I, lambda_II, g_I, g_II : float
+            Edge angle and the Williams data of that corner.
+        window : tuple of float
+            ``(x_min, x_max)``, ``0 < x_min < x_max``; needs at least 4 samples in
+            the smallest sub-window ``(x_min, x_max/s**2)``, ``s = (x_max/x_min)**(1/4)``.
+
+        Raises
+        ------
+        ValueError
+            For non-finite data, ``x <= 0``, mismatched shapes or a window
+            holding too few samples.
+        """
+        template = cls(np.zeros((2, 2)), phi_deg, lambda_I, lambda_II, g_I, g_II)
+        x, N, S = (np.asarray(v, dtype=float).ravel() for v in (x, N, S))
+        if not (x.shape == N.shape == S.shape):
+            raise ValueError(f"x, N, S must have the same length, got {x.shape}, {N.shape}, {S.shape}")
+        if not (np.all(np.isfinite(x)) and np.all(np.isfinite(N)) and np.all(np.isfinite(S))):
+            raise ValueError("x, N and S must be finite")
+        if np.any(x <= 0.0):
+            raise ValueError(f"x must be > 0 (distance from the corner), min is {x.min()!r}")
+        try:
+            x_min, x_max = (_finite("window", w) for w in window)
+        except (TypeError, ValueError):
+            raise ValueError(f"window must be a pair of finite numbers (x_min, x_max), got {window!r}") from None
+        if not (0.0 < x_min < x_max):
+            raise ValueError(f"window={window!r} must satisfy 0 < x_min < x_max")
+
+        def solve(lo: float, hi: float):
+            sel = (x >= lo) & (x <= hi)
+            if np.count_nonzero(sel) < 4:
+                raise ValueError(
+                    f"window ({lo!r}, {hi!r}) holds {np.count_nonzero(sel)} samples; need at least 4 "
+                    f"(data span {x.min()!r} to {x.max()!r})"
+                )
+            xs = x[sel]
+            weight = xs ** (1.0 - template.lambda_I)
+            e1, e2 = xs ** (template.lambda_I - 1.0), xs ** (template.lambda_II - 1.0)
+            design = np.vstack(
+                [np.column_stack([e1, e2]), np.column_stack([template.g_I * e1, template.g_II * e2])]
+            ) * np.concatenate([weight, weight])[:, None]
+            data = np.concatenate([N[sel], S[sel]]) * np.concatenate([weight, weight])
+            k, _, rank, _ = np.linalg.lstsq(design, data, rcond=None)
+            if rank < 2:
+                raise ValueError(f"window ({lo!r}, {hi!r}): the two terms of eqs. (1), (3) are not separable there")
+            res = float(np.sqrt(np.mean((design @ k - data) ** 2)) / np.sqrt(np.mean(data**2)))
+            return k, res, int(np.count_nonzero(sel))
+
+        k, res, n = solve(x_min, x_max)
+        step = (x_max / x_min) ** 0.25
+        k1, k2 = solve(x_min, x_max / step)[0], solve(x_min, x_max / step**2)[0]
+        k_out = solve(x_min * step, x_max)[0]
+        d_outer, d_inner = k - k1, k1 - k2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = d_outer / d_inner
+            richardson = np.where(ratio > 1.0, np.abs(d_outer) * ratio / (ratio - 1.0), 0.0)
+        spread = np.max(np.abs(np.array([k1, k2, k_out]) - k), axis=0)
+        bias = _BIAS_MARGIN * np.maximum(richardson, spread)
+        return FitResult(float(k[0]), float(k[1]), res, float(bias[0]), float(bias[1]), (x_min, x_max), n)
+
+    def to_dict(self) -> dict:
+        """Plain-JSON form (lists and floats), inverse of :meth:`from_dict`."""
+        return {
+            "matrix": self.matrix.tolist(),
+            "phi_deg": self.phi_deg,
+            "lambda_I": self.lambda_I,
+            "lambda_II": self.lambda_II,
+            "g_I": self.g_I,
+            "g_II": self.g_II,
+            "uncertainty": None if self.uncertainty is None else self.uncertainty.tolist(),
+            "corner": self.corner,
+            "source": self.source,
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "Calibration":
+        """Rebuild from :meth:`to_dict` output (e.g. parsed from a netCDF attribute or JSON)."""
+        keys = ("matrix", "phi_deg", "lambda_I", "lambda_II", "g_I", "g_II", "uncertainty", "corner", "source")
+        missing = [k for k in keys if k not in data]
+        if missing:
+            raise ValueError(f"calibration dict lacks keys {missing}")
+        return cls(**{k: data[k] for k in keys})
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, Calibration):
+            return NotImplemented
+        return self.to_dict() == other.to_dict()
+
+    __hash__ = None

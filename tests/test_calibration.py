@@ -1,0 +1,171 @@
+"""slipzone.lookup.Calibration: the loads-to-intensities map of an adhered corner (eq. 5)."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from slipzone.generator.eigen import williams
+from slipzone.lookup.calibration import Calibration
+
+W90 = williams(90.0)
+
+
+def _data(k_i, k_ii, x, extra=0.0, lam3=1.6):
+    """Interface tractions of eqs. (1), (3), optionally plus a higher-order term ``x**(lam3-1)``."""
+    n = k_i * x ** (W90.lambda_I - 1) + k_ii * x ** (W90.lambda_II - 1) + extra * x ** (lam3 - 1)
+    s = W90.g_I * k_i * x ** (W90.lambda_I - 1) + W90.g_II * k_ii * x ** (W90.lambda_II - 1) + 0.3 * extra * x ** (
+        lam3 - 1
+    )
+    return n, s
+
+
+def _williams_args():
+    return 90.0, W90.lambda_I, W90.lambda_II, W90.g_I, W90.g_II
+
+
+def test_paper_eq5_is_the_printed_matrix():
+    """Eq. (5) as printed, with the Sec. 2 exponents and shear ratios."""
+    p = Calibration.paper_eq5()
+    assert np.array_equal(p.matrix, [[-0.157, 0.179], [-0.130, -0.274]])
+    assert (p.lambda_I, p.lambda_II, p.g_I, p.g_II, p.phi_deg) == (0.5445, 0.9085, 0.543, -0.219, 90.0)
+    assert p.uncertainty is None and "not reproduced" in p.source.lower()
+
+
+def test_intensities_follow_the_eq5_layout():
+    """At a = 1/2, P/2a = P, so (K_I0 a^(lI-1), K_II0 a^(lII-1)) = matrix @ (P, Q)."""
+    c = Calibration.paper_eq5()
+    a, P, Q = 0.5, 3.0, -1.2
+    k_i, k_ii = c.intensities(P, Q, a)
+    assert k_i * a ** (c.lambda_I - 1) == pytest.approx(-0.157 * P + 0.179 * Q, rel=1e-14)
+    assert k_ii * a ** (c.lambda_II - 1) == pytest.approx(-0.130 * P - 0.274 * Q, rel=1e-14)
+
+
+def test_intensities_scale_with_load_and_size():
+    """K ~ (P/a) a^(1-lambda): linear in the loads, a^(-lambda) in the size."""
+    c = Calibration.square_block()
+    base = np.array(c.intensities(2.0, 0.5, 1.3))
+    assert np.allclose(c.intensities(6.0, 1.5, 1.3), 3.0 * base, rtol=1e-14)
+    t = 2.7
+    scaled = np.array(c.intensities(2.0, 0.5, 1.3 * t))
+    assert np.allclose(scaled, base * t ** -np.array([c.lambda_I, c.lambda_II]), rtol=1e-13)
+
+
+@pytest.mark.parametrize(
+    "P, Q, a, match",
+    [
+        (0.0, 0.1, 1.0, "P=0.0 must be > 0"),
+        (-1.0, 0.1, 1.0, "compressive"),
+        (1.0, 0.1, 0.0, "a=0.0 must be > 0"),
+        (1.0, math.nan, 1.0, "Q=nan must be finite"),
+        (math.inf, 0.1, 1.0, "P=inf must be finite"),
+        ("x", 0.1, 1.0, "P must be a real number"),
+    ],
+)
+def test_intensities_reject_bad_loads(P, Q, a, match):
+    with pytest.raises(ValueError, match=match):
+        Calibration.square_block().intensities(P, Q, a)
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"matrix": np.zeros((2, 3))}, "2x2"),
+        ({"matrix": [[1.0, math.nan], [0.0, 1.0]]}, "2x2"),
+        ({"lambda_I": 0.95}, "lambda_I < lambda_II"),
+        ({"phi_deg": 190.0}, "phi_deg"),
+        ({"uncertainty": [1.0, 2.0]}, "uncertainty"),
+    ],
+)
+def test_constructor_validates(kwargs, match):
+    base = Calibration.square_block().to_dict()
+    base.update(kwargs)
+    with pytest.raises(ValueError, match=match):
+        Calibration.from_dict(base)
+
+
+def test_square_block_default_corners_are_mirror_images_and_use_exact_williams_data():
+    t, lead = Calibration.square_block("trailing"), Calibration.square_block("leading")
+    assert np.array_equal(t.matrix[:, 0], lead.matrix[:, 0]) and np.array_equal(t.matrix[:, 1], -lead.matrix[:, 1])
+    assert t.matrix[0, 0] < 0  # contact to the corner needs K_I0 < 0 under P (Sec. 2)
+    for name in ("lambda_I", "lambda_II", "g_I", "g_II"):
+        assert getattr(t, name) == pytest.approx(getattr(W90, name), abs=1e-14)
+    with pytest.raises(ValueError, match="trailing"):
+        Calibration.square_block("left")
+
+
+def test_paper_matrix_is_ours_per_p_over_a_to_within_the_stated_gaps():
+    """The paper's entries are our eq. (5) entries halved (P/a for P/2a) to 2.4, 3.8, 7.1 and 0.2 %.
+
+    Pins the explanation of the difference in level (a factor 2 in the load
+    normalisation); the remaining 7 % in K_II0 under P is the naive fit's window
+    bias (benchmarks/calibrate.py).
+    """
+    ours, paper = Calibration.square_block().matrix, Calibration.paper_eq5().matrix
+    gap = paper / (0.5 * ours) - 1.0
+    assert np.all(np.abs(gap) < 0.08)
+    assert abs(gap[1, 0]) == pytest.approx(np.max(np.abs(gap)))
+
+
+def test_fit_recovers_exact_asymptote():
+    x = np.geomspace(1e-4, 1e-1, 60)
+    n, s = _data(-0.3, -0.25, x)
+    f = Calibration.fit(x, n, s, *_williams_args(), window=(1e-3, 5e-2))
+    assert f.K_I0 == pytest.approx(-0.3, rel=1e-12) and f.K_II0 == pytest.approx(-0.25, rel=1e-11)
+    assert f.residual < 1e-12 and f.bias_I < 1e-12 and f.bias_II < 1e-11
+    assert f.window == (1e-3, 5e-2) and f.n_points == np.count_nonzero((x >= 1e-3) & (x <= 5e-2))
+
+
+@pytest.mark.parametrize("lam3", [1.3, 1.6, 2.0])
+@pytest.mark.parametrize("window", [(2e-3, 1e-1), (1e-4, 1e-2), (1e-4, 1e-1)])
+def test_fit_window_bias_covers_a_higher_order_term(lam3, window):
+    """With a regular x^(lam3-1) term added the fit is off; the reported bias covers it, within 3x."""
+    x = np.geomspace(1e-5, 1e-1, 100)
+    n, s = _data(-0.3, -0.25, x, extra=0.5, lam3=lam3)
+    f = Calibration.fit(x, n, s, *_williams_args(), window=window)
+    err_ii = abs(f.K_II0 + 0.25)
+    assert err_ii > 1e-4 and f.residual > 1e-5  # the term biases the fit
+    assert abs(f.K_I0 + 0.3) <= f.bias_I and err_ii <= f.bias_II < 3.0 * err_ii
+
+
+@pytest.mark.parametrize(
+    "x, window, match",
+    [
+        (np.geomspace(1e-3, 1e-1, 20), (1e-3, 3e-3), "need at least 4"),
+        (np.r_[0.0, np.geomspace(1e-3, 1e-1, 20)], (1e-3, 1e-1), "x must be > 0"),
+        (np.geomspace(1e-3, 1e-1, 20), (1e-1, 1e-3), "0 < x_min < x_max"),
+        (np.geomspace(1e-3, 1e-1, 20), (1e-3,), "window"),
+    ],
+)
+def test_fit_rejects_bad_input(x, window, match):
+    n, s = _data(-0.3, -0.25, np.abs(x) + 1e-9)
+    with pytest.raises(ValueError, match=match):
+        Calibration.fit(x, n, s, *_williams_args(), window=window)
+
+
+def test_fit_rejects_mismatched_shapes():
+    x = np.geomspace(1e-3, 1e-1, 20)
+    n, s = _data(-0.3, -0.25, x)
+    with pytest.raises(ValueError, match="same length"):
+        Calibration.fit(x, n[:-1], s, *_williams_args(), window=(1e-3, 1e-1))
+
+
+@pytest.mark.parametrize("make", [Calibration.square_block, Calibration.paper_eq5])
+def test_dict_round_trip_through_json(make):
+    c = make()
+    back = Calibration.from_dict(json.loads(json.dumps(c.to_dict())))
+    assert back == c and back.corner == c.corner and back.source == c.source
+    assert np.array_equal(back.matrix, c.matrix)
+    with pytest.raises(ValueError, match="lacks keys"):
+        Calibration.from_dict({"matrix": c.matrix.tolist()})
+
+
+def test_calibration_is_immutable():
+    c = Calibration.square_block()
+    with pytest.raises(ValueError):
+        c.matrix[0, 0] = 1.0
+    with pytest.raises(AttributeError):
+        c.phi_deg = 80.0

@@ -1,0 +1,178 @@
+"""The edge lookup on the shipped tables: consistency with the live solver, regimes, errors."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from slipzone import lookup
+from slipzone.generator.eigen import williams
+from slipzone.generator.solver import solve
+from slipzone.lookup.regimes import (
+    ADHERED,
+    C_OVER_A_MAX,
+    CONTACT_OPEN,
+    EDGE_OPEN,
+    SLIP_ZONE_TOO_LARGE,
+    SLIPPING,
+)
+
+TABLES = lookup.load()
+TOL = float(TABLES.table.attrs["interpolation_tolerance"])
+
+
+def test_shipped_angles_and_ranges():
+    """Every tabulated angle runs from the adhesion limit -g_I to the smallest tabulated |f|."""
+    assert 90.0 in TABLES.phi_degs
+    for phi in TABLES.phi_degs:
+        w = williams(phi)
+        lo, hi = TABLES.f_range(phi)
+        assert lo == -w.g_I and hi < 0.0
+        tw = TABLES.williams(phi)
+        assert (tw.lambda_I, tw.lambda_II, tw.g_I, tw.g_II) == (w.lambda_I, w.lambda_II, w.g_I, w.g_II)
+
+
+@pytest.mark.parametrize("phi", TABLES.phi_degs)
+def test_consistent_with_live_solver_off_grid(phi):
+    """Seeded random off-grid f: lookup within the table's stated tolerance of the live solver."""
+    lo, hi = TABLES.f_range(phi)
+    nodes = TABLES.table.data["f"][TABLES.phi_degs.index(phi)]
+    for f in np.random.default_rng(int(phi)).uniform(lo, hi, 8):
+        assert np.min(np.abs(nodes - f)) > 0.0
+        sol = solve(float(f), phi)
+        assert sol.converged
+        for name in ("lambda_s", "c_ratio", "gamma", "h0_hat", "c_hat"):
+            assert getattr(TABLES, name)(f, phi) == pytest.approx(getattr(sol, name), rel=TOL), name
+
+
+def test_adhesion_limit_sec6():
+    """Sec. 6: lambda_s(-g_I) = lambda_I and gamma(-g_I) = 1; c vanishes there exactly."""
+    w = williams(90.0)
+    assert lookup.lambda_s(-w.g_I) == w.lambda_I
+    assert lookup.gamma(-w.g_I) == 1.0
+    assert lookup.c_hat(-w.g_I) == 0.0
+
+
+def test_c_vanishes_monotonically_at_the_adhesion_end():
+    """No overshoot near the end: c/d0 > 0 and increasing in f just above -g_I (c -> 0 as f -> -g_I)."""
+    lo, _ = TABLES.f_range(90.0)
+    f = lo + np.geomspace(1e-9, 1e-2, 400)
+    c = lookup.c_hat(f)
+    assert np.all(c > 0.0) and np.all(np.diff(c) > 0.0)
+
+
+def test_vectorised_equals_scalar():
+    f = np.linspace(-0.54, -0.02, 17)
+    for fun in (lookup.lambda_s, lookup.c_ratio, lookup.c_hat, lookup.gamma):
+        np.testing.assert_allclose(fun(f), [fun(float(v)) for v in f], rtol=1e-14)
+
+
+def test_edge_against_solver_and_eq29():
+    """c = c_hat d0 and K_s = gamma K_I0 d0**(lambda_I - lambda_s) (eqs. 12, 29) from the live solver."""
+    k1, k2 = -0.3, -0.7
+    w = williams(90.0)
+    d0 = (k1 / k2) ** (1.0 / (w.lambda_II - w.lambda_I))
+    sol = solve(-0.45)
+    r = lookup.edge(0.45, k1, k2)
+    assert r.regime == SLIPPING and r.valid
+    assert r.d0 == pytest.approx(d0, rel=1e-14)
+    assert r.c == pytest.approx(sol.c_hat * d0, rel=TOL)
+    assert r.c0 == pytest.approx(sol.c0_hat * d0, rel=1e-12)
+    assert r.K_s == pytest.approx(sol.gamma * k1 * d0 ** (w.lambda_I - sol.lambda_s), rel=TOL)
+    assert r.K_s < 0.0
+    assert math.isinf(r.x_reverse) and r.c_rel_error < 1e-5
+
+
+def test_K_s_normalisation_at_the_half_exponent():
+    """Sec. 6 identity: where (lambda_s - lambda_I)/(lambda_II - lambda_I) = 1/2, K_s = -gamma sqrt(K_I0 K_II0).
+
+    Pins the d0 exponent of eq. (29) (PHYSICS.md note 10) independently of the
+    solver: it holds for any K_I0, K_II0 < 0 only with the exponent lambda_I - lambda_s.
+    """
+    w = williams(90.0)
+    target = w.lambda_I + 0.5 * (w.lambda_II - w.lambda_I)
+    lo, hi = TABLES.f_range(90.0)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if lookup.lambda_s(mid) < target else (lo, mid)
+    f_half = 0.5 * (lo + hi)
+    for k1, k2 in ((-1.0, -1.0), (-0.2, -3.0), (-5.0, -0.01)):
+        r = lookup.edge(-f_half, k1, k2)
+        assert r.K_s == pytest.approx(-lookup.gamma(f_half) * math.sqrt(k1 * k2), rel=1e-12)
+
+
+def test_reverse_slip_reported_below_g_II():
+    """|f| < |g_II|: the solver's x_reverse_hat times d0, with a note."""
+    r = lookup.edge(0.1, -1.0, -2.0)
+    sol = solve(-0.1)
+    assert r.x_reverse == pytest.approx(sol.x_reverse_hat * r.d0, rel=1e-3)
+    assert any("reverse slip" in n for n in r.notes)
+
+
+def test_regimes_each_reached_with_reason():
+    w = williams(90.0)
+    assert lookup.edge(0.6, -1.0, -1.0).regime == ADHERED
+    adh = lookup.edge(w.g_I, -1.0, -2.0)
+    assert adh.regime == ADHERED and adh.c == 0.0 and adh.K_s == -1.0 and adh.gamma == 1.0
+    assert "g_I" in adh.reason
+    op = lookup.edge(0.45, 0.1, -1.0)
+    assert op.regime == EDGE_OPEN and "K_I0" in op.reason and math.isnan(op.c) and not op.valid
+    assert lookup.edge(0.45, 0.0, -1.0).regime == EDGE_OPEN
+    co = lookup.edge(0.45, -1.0, 0.5)
+    assert co.regime == CONTACT_OPEN and "opens" in co.reason
+    assert co.x_open == pytest.approx(2.0 ** (1.0 / (w.lambda_II - w.lambda_I)))
+    big = lookup.edge(0.45, -1.0, -1.0, a=0.01)
+    assert big.regime == SLIP_ZONE_TOO_LARGE and big.c_over_a > C_OVER_A_MAX and "C_OVER_A_MAX" in big.reason
+    assert lookup.edge(0.45, -1.0, -1.0, a=1.0).regime == SLIPPING
+    assert lookup.edge(0.45, -1.0, 0.0).regime == SLIP_ZONE_TOO_LARGE
+    assert "a given" in lookup.edge(0.45, -1.0, -1.0).notes[-1]
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(friction=float("nan"), K_I0=-1.0, K_II0=-1.0), "friction=nan"),
+        (dict(friction=float("inf"), K_I0=-1.0, K_II0=-1.0), "friction=inf"),
+        (dict(friction=0.0, K_I0=-1.0, K_II0=-1.0), "friction=0.0 must be > 0"),
+        (dict(friction=-0.45, K_I0=-1.0, K_II0=-1.0), "friction=-0.45 must be > 0"),
+        (dict(friction=0.45, K_I0=float("nan"), K_II0=-1.0), "K_I0=nan"),
+        (dict(friction=0.45, K_I0=-1.0, K_II0=float("-inf")), "K_II0=-inf"),
+        (dict(friction=0.45, K_I0=-1.0, K_II0=-1.0, a=0.0), "a=0.0 must be > 0"),
+        (dict(friction=0.45, K_I0=-1e300, K_II0=-1e-300), "d0=inf"),
+        (dict(friction=0.45, K_I0=-1.0, K_II0=-1.0, phi_deg=95.0), "phi_deg=95.0 is not tabulated"),
+        (dict(friction=0.001, K_I0=-1.0, K_II0=-1.0), "friction=0.001 is outside the table.*friction >= 0.01"),
+    ],
+)
+def test_bad_input_names_the_value(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        lookup.edge(**kwargs)
+
+
+@pytest.mark.parametrize("f", [0.1, -0.6, float("nan")])
+def test_table_functions_reject_outside(f):
+    with pytest.raises(ValueError, match="outside the table"):
+        lookup.c_ratio(f)
+
+
+_LO, _HI = TABLES.f_range(90.0)
+_K = st.floats(min_value=-1e6, max_value=-1e-6)
+
+
+@settings(max_examples=200, deadline=None)
+@given(friction=st.floats(min_value=-_HI, max_value=10.0), k1=_K, k2=_K)
+def test_any_finite_input_in_range_gives_finite_results(friction, k1, k2):
+    r = lookup.edge(friction, k1, k2)
+    assert r.regime in (SLIPPING, ADHERED)
+    for name in ("lambda_s", "gamma", "K_s", "d0", "c0", "c", "c_rel_error", "K_s_rel_error"):
+        assert math.isfinite(getattr(r, name)), name
+    assert r.c >= 0.0 and r.K_s < 0.0
+
+
+@settings(max_examples=100, deadline=None)
+@given(f=st.one_of(st.floats(max_value=_LO, exclude_max=True), st.floats(min_value=_HI, exclude_min=True),
+                   st.just(float("nan"))))
+def test_any_input_outside_the_table_raises(f):
+    with pytest.raises(ValueError, match="outside the table"):
+        lookup.gamma(f)

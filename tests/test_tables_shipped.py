@@ -1,0 +1,48 @@
+"""The shipped tables are what ``slipzone generate`` writes at its default settings."""
+
+from dataclasses import asdict
+
+import numpy as np
+import pytest
+
+from slipzone import lookup
+from slipzone.generator.table_edge import INTERPOLATION_TOLERANCE, LIMIT_STEP, EdgeGrid, edge_nodes, node_values
+from slipzone.generator.table_square import SquareGrid, square_axes
+from slipzone.lookup.edge import DESIGN
+
+EDGE = lookup.load().table
+SQUARE = lookup.load_square_block()
+DEFAULT = EdgeGrid()
+
+
+def test_edge_settings_are_the_defaults():
+    settings = ", ".join(f"{k}={v!r}" for k, v in asdict(DEFAULT).items())
+    assert f"settings: {settings}, limit_step={LIMIT_STEP!r}" in EDGE.attrs["source"]
+    assert tuple(EDGE.data["phi_deg"]) == DEFAULT.phi_degs
+    for i, phi in enumerate(DEFAULT.phi_degs):
+        np.testing.assert_array_equal(EDGE.data["f"][i], edge_nodes(DEFAULT, phi))
+
+
+def test_measured_interpolation_error_meets_the_target():
+    assert EDGE.attrs["interpolation_tolerance"] == INTERPOLATION_TOLERANCE == 1e-6
+    for name in DESIGN:
+        assert 0.0 <= EDGE.var_attrs[name]["interpolation_error_max"] <= INTERPOLATION_TOLERANCE, name
+
+
+@pytest.mark.parametrize(
+    "phi, index", [(90.0, 0), (90.0, 1), (90.0, 64), (90.0, 128), (80.0, 37), (150.0, 0), (150.0, 100)]
+)
+def test_regenerated_slice_matches(phi, index):
+    """Recompute single nodes with the live solver at the default settings: identical to the shipped values."""
+    i = DEFAULT.phi_degs.index(phi)
+    fresh = node_values(DEFAULT, phi, index)
+    for name in ("lambda_s", "c_ratio", "gamma_c", "h0_c", "gamma", "h0_hat", "reverse_slip_inv"):
+        assert EDGE.data[name][i, index] == pytest.approx(fresh[name], rel=1e-12, abs=1e-300), name
+
+
+def test_square_block_grid_is_the_default():
+    friction, q = square_axes(SquareGrid(), -lookup.load().f_range(90.0)[1])
+    np.testing.assert_array_equal(SQUARE.data["friction"], friction)
+    np.testing.assert_array_equal(SQUARE.data["Q_over_P"], q)
+    assert f"grid: {', '.join(f'{k}={v!r}' for k, v in asdict(SquareGrid()).items())}" in SQUARE.attrs["source"]
+    assert SQUARE.attrs["edge_table_hash"] == EDGE.attrs["content_hash"]
