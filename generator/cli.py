@@ -51,7 +51,10 @@ def _check(args: argparse.Namespace) -> int:
         P, Q, a = args.P, args.Q, args.a
     else:
         raise ValueError("give --Q-over-P, or all three of --P --Q --a")
-    res = square_block(args.friction, P, Q, a)
+    from slipzone.lookup import Calibration
+
+    cal = Calibration.paper_eq5() if args.calibration == "eq5" else Calibration.square_block("trailing")
+    res = square_block(args.friction, P, Q, a, cal)
     rows = []
     for e in res.edges:
         role = "growing" if e.grows else ("receding" if e.history_dependent else "-")
@@ -68,7 +71,9 @@ def _check(args: argparse.Namespace) -> int:
                "edges": [{k: (_num(v) if isinstance(v, float) else v) for k, v in r.items()} for r in rows]}
         print(json.dumps(out, indent=2))
         return 0
-    print("slipzone check: square block of side 2a (paper Fig. 3), calibration of eq. (5)")
+    which = ("the paper's printed eq. (5) (does not reproduce)" if args.calibration == "eq5"
+             else "slipzone's finite-element calibration (Calibration.square_block)")
+    print(f"slipzone check: square block of side 2a (paper Fig. 3), calibration: {which}")
     print(f"  friction |f| = {res.friction:g}, P = {P:g}, Q = {Q:g}, a = {a:g}, Q/P = {Q / P:g}, "
           f"Q/(fP) = {Q / (-res.friction * P):g} (paper's signed f = -|f|, Figs. 8, 9)")
     print("  Q signed as in eq. (5): Q < 0 (Q/(fP) > 0) grows edge A, Q > 0 grows edge B (its mirror)")
@@ -115,9 +120,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--P", type=float, help="normal load per unit thickness, > 0")
     p.add_argument("--Q", type=float, help="shear load per unit thickness, signed as in eq. (5)")
     p.add_argument("--a", type=float, help="half-width of the block, > 0")
+    p.add_argument("--calibration", choices=("slipzone", "eq5"), default="slipzone",
+                   help="K_I0, K_II0 of the block: slipzone's FE calibration (default) or the paper's eq. (5)")
     p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(run=_check)
-    p = sub.add_parser("generate", help="regenerate tables/edge.nc and tables/square_block.nc from the solver")
+    p = sub.add_parser("generate", help="regenerate the shipped tables (edge.nc, square_block.nc, square_block_eq5.nc)")
     p.add_argument("--out", help="output directory (default: the package's tables)")
     p.add_argument("--workers", type=int, default=1, help="solver processes (default 1)")
     p.add_argument("--phi-deg", type=float, action="append", help="edge angle (repeat; default the shipped set)")

@@ -1,4 +1,4 @@
-"""The square-block table ``square_block.nc``: a product of ``edge.nc`` and eq. (5).
+"""The square-block tables: a product of ``edge.nc`` and an eq. (5)-type calibration.
 
 For the paper's Fig. 3 block, on a grid of ``friction = |f|`` and ``Q/P``, the
 state of **edge A** (the edge the calibration describes; conventions in
@@ -9,8 +9,10 @@ at ``-Q/P``. Nothing here calls the solver; the consistency with the live
 solver is a test (``tests/test_tables_square.py``).
 
 The calibration is an explicit, recorded parameter: its ``to_dict`` is stored
-as JSON in the global attribute ``calibration`` (default: the paper's eq. 5,
-:meth:`slipzone.lookup.Calibration.paper_eq5`).
+as JSON in the global attribute ``calibration`` (default: slipzone's
+finite-element calibration, :meth:`slipzone.lookup.Calibration.square_block`;
+``slipzone generate`` also writes ``square_block_eq5.nc`` with the paper's
+printed eq. (5), :meth:`slipzone.lookup.Calibration.paper_eq5`).
 """
 
 from __future__ import annotations
@@ -68,7 +70,7 @@ def build_square_dataset(
     grid : SquareGrid
         Grid settings.
     calibration : Calibration, optional
-        Default the paper's eq. (5).
+        Default slipzone's :meth:`Calibration.square_block` (``"trailing"``).
     command : list of str, optional
         Command line for ``history``.
 
@@ -76,7 +78,7 @@ def build_square_dataset(
     -------
     xarray.Dataset
     """
-    cal = Calibration.paper_eq5() if calibration is None else calibration
+    cal = Calibration.square_block("trailing") if calibration is None else calibration
     friction, q = square_axes(grid, -tables.f_range(cal.phi_deg)[1])
     shape = (friction.size, q.size)
     c_over_a, k_s_hat = np.full(shape, np.nan), np.full(shape, np.nan)

@@ -1,4 +1,8 @@
-"""``slipzone generate``: write the shipped tables ``edge.nc`` and ``square_block.nc``.
+"""``slipzone generate``: write the shipped tables.
+
+``edge.nc`` (the solver's results), ``square_block.nc`` (the paper's square
+block with slipzone's calibration, the default) and ``square_block_eq5.nc``
+(the same with the paper's printed eq. 5, for comparison).
 
 Both tables are built completely in a staging directory next to the targets
 and moved into place only when both are written (each by an atomic
@@ -60,7 +64,9 @@ def generate(
     edge_grid, square_grid : EdgeGrid, SquareGrid
         Settings; the defaults produce the shipped tables.
     calibration : Calibration, optional
-        Square-block calibration; default the paper's eq. (5).
+        Square-block calibration of ``square_block.nc``; default slipzone's
+        (:meth:`Calibration.square_block`). ``square_block_eq5.nc`` always uses
+        :meth:`Calibration.paper_eq5`.
     workers : int
         Processes for the solver runs when no ``executor`` is given.
     executor : concurrent.futures.Executor, optional
@@ -92,8 +98,9 @@ def generate(
     with tempfile.TemporaryDirectory(dir=out, prefix=".generate-") as stage:
         staged = Path(stage)
         hashes["edge.nc"] = write_table(edge_ds, staged / "edge.nc")
-        square_ds = build_square_dataset(load(staged / "edge.nc"), square_grid, calibration, command)
-        hashes["square_block.nc"] = write_table(square_ds, staged / "square_block.nc")
-        for name in ("edge.nc", "square_block.nc"):
+        edge_tables = load(staged / "edge.nc")
+        for name, cal in (("square_block.nc", calibration), ("square_block_eq5.nc", Calibration.paper_eq5())):
+            hashes[name] = write_table(build_square_dataset(edge_tables, square_grid, cal, command), staged / name)
+        for name in hashes:
             os.replace(staged / name, out / name)
     return hashes

@@ -3,8 +3,9 @@
 Geometry and signs
 ------------------
 A square block of side ``2a`` pressed onto an elastically similar half-plane by
-``P > 0`` (compressive) and sheared by ``Q`` (paper Sec. 3). The calibration of
-eq. (5) gives ``K_I0, K_II0`` of one edge, **edge A**, in its own frame
+``P > 0`` (compressive) and sheared by ``Q`` (paper Sec. 3). A calibration laid out as
+eq. (5) (by default slipzone's own, :meth:`Calibration.square_block`; the
+paper's printed one is :meth:`Calibration.paper_eq5`) gives ``K_I0, K_II0`` of one edge, **edge A**, in its own frame
 (``x`` from its corner into the contact). **Edge B** is its mirror image, so
 its intensities are those of eq. (5) with ``Q -> -Q``.
 
@@ -152,8 +153,10 @@ def square_block_state(
     a : float
         Half-width of the block, ``> 0``.
     calibration : Calibration, optional
-        Default :meth:`Calibration.paper_eq5`, the paper's eq. (5). It must be
-        a calibration of a mirror-symmetric block (edge B uses ``Q -> -Q``).
+        Default :meth:`Calibration.square_block` (``"trailing"``), slipzone's
+        finite-element calibration; :meth:`Calibration.paper_eq5` is the paper's
+        eq. (5), which does not reproduce. It must be a calibration of a
+        mirror-symmetric block (edge B uses ``Q -> -Q``).
 
     Returns
     -------
@@ -169,7 +172,7 @@ def square_block_state(
     P = require_positive("P", P)
     Q = require_finite("Q", Q)
     a = require_positive("a", a)
-    cal = Calibration.paper_eq5() if calibration is None else calibration
+    cal = Calibration.square_block("trailing") if calibration is None else calibration
     if abs(Q) >= mu * P:
         reason = f"|Q|={abs(Q):.6g} >= friction*P={mu * P:.6g}: the whole contact slides"
         edges = [BlockEdge(n, GROSS_SLIDING, reason, False, False, _NAN, _NAN, _NAN, _NAN, _NAN, None) for n in "AB"]

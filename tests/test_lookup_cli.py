@@ -38,7 +38,18 @@ def test_check_json_matches_lookup(capsys):
     assert a["edge"] == "A" and a["role"] == "growing" and a["c_over_a"] == ref.A.c_over_a
     assert a["K_s_hat"] == ref.A.K_s_hat
     assert b["history_dependent"] and b["c_over_a"] is None and b["c_over_a_P_first"] == ref.B.c_over_a_P_first
+    assert out["calibration"]["matrix"] == lookup.Calibration.square_block("trailing").matrix.tolist()
+
+
+def test_check_with_the_papers_calibration(capsys):
+    """--calibration eq5 uses the printed eq. (5) and says so; the answer differs from the default one."""
+    assert main(["check", "--friction", "0.45", "--Q-over-P", "-0.2", "--calibration", "eq5", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
     assert out["calibration"]["matrix"] == [[-0.157, 0.179], [-0.13, -0.274]]
+    ref = lookup.square_block(0.45, 1.0, -0.2, 1.0, lookup.Calibration.paper_eq5())
+    assert out["edges"][0]["c_over_a"] == ref.A.c_over_a != lookup.square_block(0.45, 1.0, -0.2, 1.0).A.c_over_a
+    assert main(["check", "--friction", "0.45", "--Q-over-P", "-0.2", "--calibration", "eq5"]) == 0
+    assert "paper's printed eq. (5)" in capsys.readouterr().out
 
 
 def test_check_dimensional_equals_dimensionless(capsys):

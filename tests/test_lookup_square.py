@@ -27,13 +27,15 @@ DL = W.lambda_II - W.lambda_I
 TOL = float(lookup.load().table.attrs["interpolation_tolerance"])
 
 
-def _live(friction, P, Q, a):
-    """Independent: eq. (5) matrix as printed, eq. (12) d0, the live solver, eq. (29), eq. (32)'s normalisation.
+def _live(friction, P, Q, a, cal=None):
+    """Independent: an eq. (5)-type matrix (default the shipped calibration), eq. (12) d0, the live solver,
+    eq. (29), eq. (32)'s normalisation.
 
     Lengths in units of ``a`` (rows of eq. 5 are ``K a**(lambda - 1)``), so c/a is a function of Q/P only.
     """
-    k1 = (-0.157 * P + 0.179 * Q) / (2.0 * a)
-    k2 = (-0.130 * P - 0.274 * Q) / (2.0 * a)
+    m = (Calibration.square_block("trailing") if cal is None else cal).matrix
+    k1 = (m[0, 0] * P + m[0, 1] * Q) / (2.0 * a)
+    k2 = (m[1, 0] * P + m[1, 1] * Q) / (2.0 * a)
     d0_over_a = (k1 / k2) ** (1.0 / DL)
     sol = solve(-friction)
     k_s_hat = sol.gamma * k1 * d0_over_a ** (W.lambda_I - sol.lambda_s) / (P / (2.0 * a))
@@ -58,7 +60,8 @@ def test_eq31_with_the_solved_ratio():
     f = -friction
     ratio = (-0.157 + 0.179 * qp) / (-0.130 - 0.274 * qp)
     c_over_a = solve(f).c_ratio * (-(f + W.g_I) / (f + W.g_II) * ratio) ** (1.0 / DL)
-    assert lookup.square_block(friction, 1.0, qp, 1.0).A.c_over_a == pytest.approx(c_over_a, rel=TOL)
+    res = lookup.square_block(friction, 1.0, qp, 1.0, Calibration.paper_eq5())
+    assert res.A.c_over_a == pytest.approx(c_over_a, rel=TOL)
 
 
 def test_mirror_symmetry_and_which_edge_grows():
@@ -112,7 +115,7 @@ def test_square_block_table_matches_lookup_and_solver():
     """Shipped square_block.nc: exactly the lookup's edge A; and the live solver at a few nodes."""
     sq = lookup.load_square_block()
     assert sq.attrs["edge_table_hash"] == lookup.load().table.attrs["content_hash"]
-    assert Calibration.from_dict(__import__("json").loads(sq.attrs["calibration"])) == Calibration.paper_eq5()
+    assert Calibration.from_dict(__import__("json").loads(sq.attrs["calibration"])) == Calibration.square_block()
     fr, q = sq.data["friction"], sq.data["Q_over_P"]
     rng = np.random.default_rng(12)
     for i, j in zip(rng.integers(0, fr.size, 40), rng.integers(0, q.size, 40)):

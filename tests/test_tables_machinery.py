@@ -111,7 +111,8 @@ def test_non_convergence_is_reported_and_old_tables_survive(generated, tmp_path)
         generate(copy, edge_grid=GRID, square_grid=SQUARE, solve=failing, progress=False)
     for name, digest in hashes.items():
         assert (copy / name).read_bytes() == (out / name).read_bytes()
-        assert read_table(copy / name, name.split(".")[0]).attrs["content_hash"] == digest
+        kind = "edge" if name == "edge.nc" else "square_block"
+        assert read_table(copy / name, kind).attrs["content_hash"] == digest
     assert sorted(p.name for p in copy.iterdir()) == sorted(hashes)
 
 
