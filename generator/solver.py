@@ -50,6 +50,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
+from scipy.optimize import brentq
 
 from . import eigen
 from .kernels import influence, mellin, symbol
@@ -127,8 +128,6 @@ class EdgeFields:
         outer-field estimate of :func:`reverse_slip_onset`), refined by Brent's
         method; ``inf`` when there is no crossing there.
         """
-        from scipy.optimize import brentq
-
         if not math.isfinite(x_estimate):
             return math.inf
 
@@ -225,28 +224,6 @@ class EdgeSolution:
     def S(self, x_hat) -> np.ndarray:
         """Normalised shear traction at ``x_hat`` (see :class:`EdgeFields`)."""
         return self.fields.S(x_hat)
-
-    def reverse_slip_onset(self, x_estimate: float) -> float:
-        """``x_hat > c_hat`` where ``S/N`` first reaches ``f`` (reverse slip), with the slip zone's own field.
-
-        Searched on a geometric grid from ``c_hat`` to ``3 x_estimate`` (the
-        outer-field estimate of :func:`reverse_slip_onset`), refined by Brent's
-        method; ``inf`` when there is no crossing there.
-        """
-        from scipy.optimize import brentq
-
-        if not math.isfinite(x_estimate):
-            return math.inf
-
-        def excess(x: float) -> float:
-            return float(self.S(x)[0] / self.N(x)[0] - self._f)
-
-        grid = np.geomspace(self.c_hat * (1 + 1e-6), 3 * x_estimate, 64)
-        values = (self.S(grid) / self.N(grid)) - self._f
-        cross = np.flatnonzero(np.diff(np.sign(values)) != 0)
-        if cross.size == 0:
-            return math.inf
-        return brentq(excess, grid[cross[0]], grid[cross[0] + 1], xtol=1e-12 * grid[cross[0]])
 
     def h(self, x_hat) -> np.ndarray:
         """Normalised slip at ``x_hat`` (see :class:`EdgeFields`)."""

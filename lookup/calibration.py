@@ -23,10 +23,11 @@ Pure numpy and the standard library (this is runtime code).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from .checks import require_finite
 
 __all__ = ["Calibration", "FitResult"]
 
@@ -51,16 +52,6 @@ _SQUARE_SOURCE = (
     "at R = 89.4 a, interaction integral over 5 annuli 0.01a..0.4a; uncertainty = max(contour spread, "
     "last level change, change with R/2) over both corners"
 )
-
-
-def _finite(name: str, value) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name}={value!r} must be finite")
-    return v
 
 
 def _matrix(name: str, value, allow_none: bool = False):
@@ -149,7 +140,7 @@ class Calibration:
         object.__setattr__(self, "matrix", _matrix("matrix", self.matrix))
         object.__setattr__(self, "uncertainty", _matrix("uncertainty", self.uncertainty, allow_none=True))
         for name in ("phi_deg", "lambda_I", "lambda_II", "g_I", "g_II"):
-            object.__setattr__(self, name, _finite(name, getattr(self, name)))
+            object.__setattr__(self, name, require_finite(name, getattr(self, name)))
         if not (0.0 < self.phi_deg < 180.0):
             raise ValueError(f"phi_deg={self.phi_deg!r} must lie in 0 < phi_deg < 180")
         if not (0.0 < self.lambda_I < self.lambda_II < 1.0):
@@ -182,7 +173,7 @@ class Calibration:
         ValueError
             For non-finite loads, ``P <= 0`` or ``a <= 0``.
         """
-        P, Q, a = _finite("P", P), _finite("Q", Q), _finite("a", a)
+        P, Q, a = require_finite("P", P), require_finite("Q", Q), require_finite("a", a)
         if P <= 0.0:
             raise ValueError(f"P={P!r} must be > 0 (compressive normal load)")
         if a <= 0.0:
@@ -297,7 +288,7 @@ class Calibration:
         if np.any(x <= 0.0):
             raise ValueError(f"x must be > 0 (distance from the corner), min is {x.min()!r}")
         try:
-            x_min, x_max = (_finite("window", w) for w in window)
+            x_min, x_max = (require_finite("window", w) for w in window)
         except (TypeError, ValueError):
             raise ValueError(f"window must be a pair of finite numbers (x_min, x_max), got {window!r}") from None
         if not (0.0 < x_min < x_max):
