@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 from .calibration import Calibration
 from .checks import require_finite, require_friction, require_positive
@@ -42,6 +43,12 @@ from .regimes import CONTACT_OPEN, EDGE_OPEN, GROSS_SLIDING, SLIPPING
 __all__ = ["BlockEdge", "SquareBlockResult", "square_block_state"]
 
 _NAN = float("nan")
+
+
+@lru_cache(maxsize=1)
+def _default_calibration() -> Calibration:
+    """slipzone's square-block calibration, built once (it is immutable)."""
+    return Calibration.square_block("trailing")
 
 
 @dataclass(frozen=True)
@@ -172,7 +179,7 @@ def square_block_state(
     P = require_positive("P", P)
     Q = require_finite("Q", Q)
     a = require_positive("a", a)
-    cal = Calibration.square_block("trailing") if calibration is None else calibration
+    cal = _default_calibration() if calibration is None else calibration
     if abs(Q) >= mu * P:
         reason = f"|Q|={abs(Q):.6g} >= friction*P={mu * P:.6g}: the whole contact slides"
         edges = [BlockEdge(n, GROSS_SLIDING, reason, False, False, _NAN, _NAN, _NAN, _NAN, _NAN, None) for n in "AB"]
