@@ -132,6 +132,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--friction-min", type=float, help="smallest tabulated |f| (default the shipped setting)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(run=_generate)
+    from .fig_cli import add_figures_parser  # light: matplotlib is imported only when it runs
+
+    add_figures_parser(sub)
     return parser
 
 

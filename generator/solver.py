@@ -423,6 +423,10 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
     Returns
     -------
     EdgeSolution
+        When the method detects its own failure (Wiener-Hopf: the comparison
+        function does not fit; hp: the corner null mode is not separated; the
+        paper's scheme: no admissible ``c``) the quantities are NaN,
+        ``converged`` is False and ``reason`` carries the method's message.
 
     Raises
     ------
@@ -440,8 +444,16 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
         return _adhered(f, phi_deg, w, method, n)
     lam_s = eigen.lambda_s(f, phi_deg)
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):  # non-finite results are reported below
-        (c0, c, c_ratio, gamma, h0), details = _RUN[method](f, phi_deg, w, lam_s, n)
-        (_, _, c_ratio2, gamma2, _), _ = _RUN[method](f, phi_deg, w, lam_s, _coarser(method, n))
+        try:
+            (c0, c, c_ratio, gamma, h0), details = _RUN[method](f, phi_deg, w, lam_s, n)
+            (_, _, c_ratio2, gamma2, _), _ = _RUN[method](f, phi_deg, w, lam_s, _coarser(method, n))
+        except ArithmeticError as exc:  # the method itself detected that it fails here
+            nan = math.nan
+            return EdgeSolution(
+                f, float(phi_deg), method, n, "slipping", lam_s, w.lambda_I, w.lambda_II, w.g_I, w.g_II,
+                c0_hat(f, w), nan, nan, nan, nan, nan, nan, False, f"{method} failed: {exc}",
+                reverse_slip_onset(f, w),
+            )
     error = abs(c_ratio2 - c_ratio) / c_ratio
     # Near the adhesion limit gamma is a product of (f + g_I) and 1/(lambda_I - lambda_s), both -> 0: the
     # rounding of lambda_s (1e-16 absolute) then limits gamma to eps / |lambda_s - lambda_I| relative.

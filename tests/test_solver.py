@@ -220,3 +220,12 @@ def test_gamma_error_reports_the_adhesion_limit_conditioning(w90):
     assert abs(hp.gamma / s.gamma - 1) < s.gamma_error + hp.gamma_error
     assert s.gamma_error > 1e-7
     assert not s.converged
+
+
+def test_detected_method_failure_is_a_result_not_a_number():
+    """An hp degree too low to separate the corner null mode (f = -0.1, degree 6) is reported as
+    converged=False with the method's own message and NaN values, never as a number."""
+    s = solver.solve(-0.1, method="hp", n=6)
+    assert not s.converged
+    assert "null mode" in s.reason
+    assert math.isnan(s.c_ratio) and math.isnan(s.gamma)

@@ -1,0 +1,290 @@
+"""Smoothly graded triangular meshes for the frictional contact model.
+
+The adhered calibration's meshes (:func:`.fe_mesh.graded_mesh`) are refined by
+bisection, so their element size jumps by factors of two between layers. In a
+frictional model such jumps put noise into the nodal ratio ``|S|/|N|`` of the
+interface forces that is comparable to the margin ``g_I - |f|`` when ``|f|``
+is near ``g_I``. These meshes are graded without jumps (grading ``g``):
+
+* around each contact corner, out to ``r_s`` (a quarter of the smaller of the
+  contact width and the corner's clearance from the far punch edges), a
+  structured log-polar grid: the corner, then rings
+  ``r_k = h_min a (1 + g)**k`` with one set of angles (step ``<= g`` in each
+  sector of the body; the interface, the half-plane surface and the punch
+  face are grid rays), each cell split into two triangles. Element size is
+  ``g`` times the distance to the corner over every decade, and the interface
+  nodes are the ring radii.
+* elsewhere, a Delaunay triangulation of: the outermost ring, boundary points
+  at steps of ``g`` times the distance to the nearer corner (geometric from a
+  corner, continuing the ring radii), jittered log-polar points about each
+  corner and staggered rings about the contact centre beyond ``4 a``, all with
+  that same size. (The structured zones are not triangulated by Delaunay: the
+  in-circle tests lose precision for ``1e-6 a`` spacings at ``|X| ~ a``.)
+
+The result is checked: triangle areas sum to the body's area, every mesh
+boundary edge lies on the outline, every point is used, and consecutive
+contact nodes are joined by mesh edges.
+
+Frame and outlines: those of :mod:`.fe_mesh` (global ``X`` along the surface,
+``Y`` up into the punch, contact ``x_left <= X <= x_right`` on ``Y = 0``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .fe_mesh import Outline
+
+__all__ = ["smooth_graded_mesh", "ring_radii", "structured_radius"]
+
+_N_ARC = 24
+_SWITCH = 4.0
+_JITTER = 0.05
+_SEED = 20260101
+
+
+def ring_radii(grading: float, h_min: float, r_max: float) -> np.ndarray:
+    """``0`` and the ring radii ``h_min (1 + grading)**k <= r_max``."""
+    n = int(math.floor(math.log(r_max / h_min) / math.log1p(grading) + 1e-9)) + 1
+    return np.concatenate([[0.0], h_min * (1.0 + grading) ** np.arange(n)])
+
+
+def _point_segments(p: np.ndarray, a: np.ndarray, b: np.ndarray, chunk: int = 4096) -> np.ndarray:
+    """Distance of each point ``p`` to the nearest of the segments ``a[i] -> b[i]``."""
+    out = np.empty(len(p))
+    ab = b - a
+    ab2 = np.einsum("ij,ij->i", ab, ab)
+    for k in range(0, len(p), chunk):
+        q = p[k : k + chunk]
+        t = np.clip(np.einsum("pij,ij->pi", q[:, None, :] - a[None], ab) / ab2, 0.0, 1.0)
+        out[k : k + chunk] = np.min(np.linalg.norm(q[:, None, :] - (a[None] + t[..., None] * ab[None]), axis=-1), axis=1)
+    return out
+
+
+def structured_radius(geom: Outline) -> float:
+    """Radius ``r_s`` of the structured log-polar zone about each corner (module docstring)."""
+    n = len(geom.punch)
+    clear = []
+    for index in (0, 1):
+        far = [i for i in range(n) if index not in (i, (i + 1) % n)]
+        a, b = geom.punch[far], geom.punch[[(i + 1) % n for i in far]]
+        clear.append(float(np.min(_point_segments(geom.punch[index][None], a, b))))
+    return 0.25 * min(2.0 * geom.half_width, *clear)
+
+
+def _corner_distance(geom: Outline, pts: np.ndarray) -> np.ndarray:
+    return np.min(np.linalg.norm(pts[:, None, :] - geom.punch[None, :2], axis=-1), axis=1)
+
+
+def _inside(poly: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """Even-odd point-in-polygon test, vectorised over points."""
+    x, y = pts[:, 0:1], pts[:, 1:2]
+    x1, y1 = poly[:, 0], poly[:, 1]
+    x2, y2 = np.roll(x1, -1), np.roll(y1, -1)
+    crosses = (y1 > y) != (y2 > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xint = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
+    return np.count_nonzero(crosses & (x < xint), axis=1) % 2 == 1
+
+
+def _split_edge(p: np.ndarray, q: np.ndarray, geom: Outline, grading: float, h_min: float) -> np.ndarray:
+    """Points on ``[p, q)`` at steps of ``grading`` times the distance to the nearer corner.
+
+    From a corner the points are the ring radii (continuing the structured
+    grid); a last interval shorter than half its neighbour is merged into it.
+    """
+    length = float(np.linalg.norm(q - p))
+    direction = (q - p) / length
+    at_p, at_q = (bool(np.min(np.linalg.norm(geom.punch[:2] - e, axis=1)) < 1e-12 * length) for e in (p, q))
+    if at_p or at_q:
+        s = ring_radii(grading, h_min, length)
+        s = np.unique(np.concatenate([s if at_p else length - s[::-1], [0.0, length]]))
+    else:
+        s = [0.0]
+        while s[-1] < length:
+            x = p + s[-1] * direction
+            s.append(s[-1] + max(grading * _corner_distance(geom, x[None])[0], h_min))
+        s = np.asarray(s)
+        s[-1] = length
+    if len(s) > 3:
+        if at_q and not at_p:
+            if s[1] - s[0] < 0.5 * (s[2] - s[1]):
+                s = np.delete(s, 1)
+        elif s[-1] - s[-2] < 0.5 * (s[-2] - s[-3]):
+            s = np.delete(s, -2)
+    return p + s[:-1, None] * direction
+
+
+def _corner_zone(x0: float, mirror: float, phi: float, grading: float, h_min: float, r_s: float):
+    """Structured log-polar grid about one corner: points, triangles, outer-ring indices."""
+    sectors = []
+    for lo, hi in ((-math.pi, 0.0), (0.0, phi)):
+        sectors.append(np.linspace(lo, hi, max(2, int(math.ceil((hi - lo) / grading))) + 1))
+    theta = np.concatenate([sectors[0], sectors[1][1:]])
+    radii = ring_radii(grading, h_min, r_s)[1:]
+    m, n = len(theta), len(radii)
+    rr, tt = np.meshgrid(radii, theta, indexing="ij")
+    pts = np.vstack([[x0, 0.0], np.column_stack([x0 + mirror * (rr * np.cos(tt)).ravel(), (rr * np.sin(tt)).ravel()])])
+    idx = 1 + np.arange(n * m).reshape(n, m)
+    fan = np.column_stack([np.zeros(m - 1, dtype=int), idx[0, :-1], idx[0, 1:]])
+    a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, 1:].ravel(), idx[1:, :-1].ravel()
+    tri = np.vstack([fan, np.column_stack([a, b, c]), np.column_stack([a, c, d])])
+    return pts, tri, idx[-1]
+
+
+def _interior_candidates(geom: Outline, grading: float, h_min: float, r_s: float) -> np.ndarray:
+    """Jittered log-polar points about each corner beyond ``r_s``, staggered rings about the centre beyond ``4 a``."""
+    a, xc = geom.half_width, geom.centre
+    r_c = _SWITCH * a
+    pts = []
+    radii = ring_radii(grading, h_min, r_c + 2.0 * a)
+    radii = radii[radii > r_s]
+    for x0, mirror, phi in ((geom.x_left, 1.0, math.radians(geom.phi_left_deg)),
+                            (geom.x_right, -1.0, math.radians(geom.phi_right_deg))):
+        rng = np.random.default_rng(_SEED)
+        n = max(2, int(math.ceil((math.pi + phi) / grading)))
+        theta = np.linspace(-math.pi, phi, n + 1)[1:-1]
+        rr, tt = np.meshgrid(radii, theta, indexing="ij")
+        jitter = rng.uniform(-_JITTER, _JITTER, size=(2,) + rr.shape)
+        rr = rr * (1.0 + grading * jitter[0])
+        tt = tt + (theta[1] - theta[0]) * jitter[1]
+        x, y = x0 + mirror * rr * np.cos(tt), rr * np.sin(tt)
+        keep = (mirror * (x - xc) < 0.0) & (np.hypot(x - xc, y) < r_c)
+        pts.append(np.column_stack([x[keep], y[keep]]))
+    rho, k, n = r_c, 0, int(math.ceil(math.pi / grading))
+    while rho < geom.radius:
+        t = -math.pi + (np.arange(n) + 0.5 + 0.5 * (k % 2)) * math.pi / n
+        t = t[t < 0.0]
+        pts.append(np.column_stack([xc + rho * np.cos(t), rho * np.sin(t)]))
+        rho *= 1.0 + grading
+        k += 1
+    return np.vstack(pts)
+
+
+def _thin(fixed: np.ndarray, cand: np.ndarray, size: np.ndarray, fraction: float = 0.5) -> np.ndarray:
+    """Drop candidates within ``fraction * size`` of a fixed point or of an earlier kept candidate."""
+    from scipy.spatial import cKDTree
+
+    keep = cKDTree(fixed).query(cand)[0] >= fraction * size
+    cand, size = cand[keep], size[keep]
+    removed = np.zeros(len(cand), dtype=bool)
+    for i, nb in enumerate(cKDTree(cand).query_ball_point(cand, fraction * size)):
+        if not removed[i]:
+            removed[[j for j in nb if j > i]] = True
+    return cand[~removed]
+
+
+def _check(points: np.ndarray, tri: np.ndarray, poly: np.ndarray, contact: np.ndarray, grading: float) -> None:
+    """Raise RuntimeError unless the triangulation exactly fills the outline (module docstring)."""
+    d1, d2 = points[tri[:, 1]] - points[tri[:, 0]], points[tri[:, 2]] - points[tri[:, 0]]
+    area = 0.5 * (d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0])
+    x, y = poly[:, 0], poly[:, 1]
+    poly_area = 0.5 * abs(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+    e = np.sort(np.vstack([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
+    edges, counts = np.unique(e, axis=0, return_counts=True)
+    outer = edges[counts == 1]
+    mid = 0.5 * (points[outer[:, 0]] + points[outer[:, 1]])
+    off = _point_segments(mid, poly, np.roll(poly, -1, axis=0))
+    scale = np.linalg.norm(points[outer[:, 0]] - points[outer[:, 1]], axis=1)
+    edge_set = {tuple(v) for v in edges}
+    order = contact[np.argsort(points[contact, 0])]
+    missing = sum(tuple(sorted(p)) not in edge_set for p in zip(order[:-1], order[1:]))
+    problems = []
+    if np.any(area <= 0.0):
+        problems.append(f"{np.count_nonzero(area <= 0)} inverted or degenerate triangles")
+    if abs(np.sum(np.abs(area)) - poly_area) > 1e-9 * poly_area:
+        problems.append(f"area {np.sum(np.abs(area)):.12g} != outline area {poly_area:.12g}")
+    if np.any(off > 1e-6 * scale):
+        problems.append(f"{np.count_nonzero(off > 1e-6 * scale)} boundary edges off the outline")
+    if len(np.unique(tri)) != len(points):
+        problems.append(f"{len(points) - len(np.unique(tri))} points unused")
+    if missing:
+        problems.append(f"{missing} contact intervals are not mesh edges")
+    if problems:
+        raise RuntimeError(f"graded mesh (grading={grading}) is not conforming: " + "; ".join(problems))
+
+
+def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-6):
+    """Jump-free graded triangular mesh of a punch on the truncated half-plane.
+
+    Parameters
+    ----------
+    geom : Outline
+        From :func:`.fe_mesh.outline`.
+    grading : float
+        Element size over distance to the nearer contact corner,
+        ``0.02 <= grading <= 0.5`` (the ring ratio minus one and the largest
+        angular step in radians).
+    h_min : float, default 1e-6
+        Radius of the first ring about each corner, units of ``a``,
+        ``0 < h_min < 1e-3``.
+
+    Returns
+    -------
+    skfem.MeshTri
+        Counter-clockwise triangles; the contact is a mesh line whose nodes,
+        within ``r_s`` (:func:`structured_radius`) of a corner, are the ring
+        radii; the arc is the 24 chords of :meth:`.fe_mesh.Outline.boundary_polygon`.
+
+    Raises
+    ------
+    ValueError
+        For ``grading`` or ``h_min`` out of range.
+    RuntimeError
+        If the triangulation does not conform (:func:`_check`).
+    """
+    if not (0.02 <= grading <= 0.5):
+        raise ValueError(f"grading={grading!r} must lie in 0.02 <= grading <= 0.5")
+    if not (0.0 < h_min < 1e-3):
+        raise ValueError(f"h_min={h_min!r} must lie in 0 < h_min < 1e-3 (units of a)")
+    from scipy.spatial import Delaunay
+    from skfem import MeshTri
+
+    a = geom.half_width
+    hm = h_min * a
+    r_s = structured_radius(geom)
+    poly = geom.boundary_polygon(_N_ARC)
+    zones, rims = [], []
+    offset = 0
+    for x0, mirror, phi in ((geom.x_left, 1.0, math.radians(geom.phi_left_deg)),
+                            (geom.x_right, -1.0, math.radians(geom.phi_right_deg))):
+        pts, tri, rim = _corner_zone(x0, mirror, phi, grading, hm, r_s)
+        zones.append((pts, tri + offset))
+        rims.append(rim + offset)
+        offset += len(pts)
+    zone_pts = np.vstack([z[0] for z in zones])
+    r_rim = float(np.hypot(*(zone_pts[rims[0][0]] - geom.punch[0])))
+    beyond = lambda p: _corner_distance(geom, p) > r_rim * (1.0 + 1e-9)  # noqa: E731
+    boundary = np.vstack([_split_edge(p, q, geom, grading, hm) for p, q in zip(poly, np.roll(poly, -1, axis=0))])
+    boundary = boundary[beyond(boundary)]
+    mid = np.array([geom.centre, 0.0])
+    contact = np.vstack([_split_edge(c, mid, geom, grading, hm) for c in geom.punch[:2]] + [mid[None]])
+    contact = contact[beyond(contact)]
+    fixed = np.vstack([zone_pts[np.concatenate(rims)], boundary, contact])
+    cand = _interior_candidates(geom, grading, hm, r_rim)
+    cand = cand[_inside(poly, cand)]
+    size = np.maximum(grading * _corner_distance(geom, cand), hm)
+    segs_a = np.vstack([poly, geom.punch[:1]])
+    segs_b = np.vstack([np.roll(poly, -1, axis=0), geom.punch[1:2]])
+    near_edge = _point_segments(cand, segs_a, segs_b) < 0.5 * size
+    cand, size = cand[~near_edge], size[~near_edge]
+    free = _thin(fixed, cand, size)
+    outer_pts = np.vstack([fixed, free])
+    tri = Delaunay(outer_pts).simplices
+    n_rim = len(rims[0]) + len(rims[1])
+    rim_owner = np.concatenate([np.zeros(len(rims[0]), int), np.ones(len(rims[1]), int), np.full(len(outer_pts) - n_rim, -1)])
+    owners = rim_owner[tri]
+    in_zone = (owners[:, 0] >= 0) & (owners[:, 0] == owners[:, 1]) & (owners[:, 1] == owners[:, 2])
+    tri = tri[~in_zone & _inside(poly, outer_pts[tri].mean(axis=1))]
+    # global numbering: zone points first, then the Delaunay points that are not rim points
+    glob = np.concatenate([np.concatenate(rims), offset + np.arange(len(outer_pts) - n_rim)])
+    points = np.vstack([zone_pts, outer_pts[n_rim:]])
+    tri = np.vstack([z[1] for z in zones] + [glob[tri]])
+    d1, d2 = points[tri[:, 1]] - points[tri[:, 0]], points[tri[:, 2]] - points[tri[:, 0]]
+    flip = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0] < 0
+    tri[flip] = tri[flip][:, [0, 2, 1]]
+    on_contact = np.flatnonzero((points[:, 1] == 0.0) & (points[:, 0] >= geom.x_left) & (points[:, 0] <= geom.x_right))
+    _check(points, tri, poly, on_contact, grading)
+    return MeshTri(points.T.copy(), tri.T.copy())

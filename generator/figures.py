@@ -1,0 +1,386 @@
+"""The paper's figures, regenerated from slipzone's tables and solver.
+
+One function per figure, each returning ``(fig, ax)`` (``ax`` an array of axes
+for the two-panel figures). Figures are built on :class:`matplotlib.figure.Figure`
+directly, never through ``pyplot``: no global state and no display backend, so
+they run headless. :func:`save_all` writes every figure as PNG and PDF
+(``slipzone figures --out DIR``, :mod:`.fig_cli`).
+
+Conventions (those of :mod:`slipzone.lookup.edge`)
+--------------------------------------------------
+* ``f`` is the paper's *signed* coefficient of friction (Fig. 1b): ``S = -f N``
+  in a slip zone, ``f < 0`` at a slipping edge; the engineer's coefficient is
+  ``|f|``. Axes labelled ``f`` show the signed value.
+* Lengths along the interface are over ``d0`` of eq. (12): ``x_hat = x/d0``,
+  ``c_hat = c/d0``, ``c0_hat = c0/d0`` (eq. 27).
+* Tractions of Fig. 6 are ``N/(K_I0 d0**(lambda_I - 1))`` and
+  ``S/(K_I0 d0**(lambda_I - 1))`` (eq. 25): positive in compression because
+  ``K_I0 < 0``.
+* ``gamma = K_s / (K_I0 d0**(lambda_I - lambda_s))`` (eq. 29, the
+  dimensionally correct exponent, PHYSICS.md note 10).
+* Square block (Figs. 8, 9): abscissa ``Q/(fP)`` with the signed ``f = -|f|``;
+  ``Q/(fP) > 0`` means ``Q < 0``, the load that grows the slip zone of edge A,
+  the edge eq. (5) calibrates (PHYSICS.md note 9). ``K_s_hat = K_s
+  a**(lambda_s - 1)/(P/2a)`` (eq. 32 with the exponent of eq. 29), negative.
+"""
+
+from __future__ import annotations
+
+import os
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from slipzone import lookup
+from slipzone.lookup import C_OVER_A_MAX, Calibration, Tables
+
+from .solver import EdgeSolution, solve
+
+__all__ = [
+    "PAPER_C_RATIO",
+    "PAPER_GAMMA_PEAK_F",
+    "fig2_lambda_s",
+    "fig5_slip_zone",
+    "fig6_tractions",
+    "fig7_gamma",
+    "fig8_block_slip_zone",
+    "fig9_block_intensity",
+    "calibration_label",
+    "save_figure",
+    "save_all",
+]
+
+PAPER_C_RATIO = 2.4
+"""The paper's closed form ``c = 2.4 c0`` (Sec. 6, eq. 28); the converged ``c/c0`` is about 2.8."""
+
+PAPER_GAMMA_PEAK_F = -0.09654
+"""Signed ``f`` of the maximum of ``gamma`` stated in Sec. 6."""
+
+_N_F = 200
+"""Points in ``f`` of the curves drawn from the tables."""
+
+_C_OVER_A_TOP = 10.0
+"""Top of the ``c/a`` axis of Fig. 8: larger slip zones are far outside the model (``C_OVER_A_MAX``)."""
+
+_Q_OVER_FP = np.linspace(-0.9, 0.9, 73)
+"""Default abscissa ``Q/(fP)`` of Figs. 8, 9 (``|Q| < |f| P``: no gross sliding)."""
+
+
+@lru_cache(maxsize=1)
+def _shipped() -> Tables:
+    return lookup.load()
+
+
+def _tables(tables: Tables | None) -> Tables:
+    return _shipped() if tables is None else tables
+
+
+def _f_grid(tables: Tables, phi_deg: float, n: int, open_lo: bool = False) -> np.ndarray:
+    """``n`` signed ``f`` over the table range ``[-g_I, -friction_min]``; without ``-g_I`` if ``open_lo``."""
+    lo, hi = tables.f_range(phi_deg)
+    f = np.linspace(lo, hi, n + 1 if open_lo else n)
+    return f[1:] if open_lo else f
+
+
+def fig2_lambda_s(phi_degs: tuple[float, ...] = (90.0, 120.0), tables: Tables | None = None,
+                  n: int = _N_F) -> tuple[Figure, object]:
+    """Fig. 2: the slipping exponent ``lambda_s(f)`` (eq. 4) with ``lambda_I``, ``lambda_II`` (eq. 2).
+
+    Parameters
+    ----------
+    phi_degs : tuple of float
+        Tabulated edge angles, degrees; the paper shows 90 only.
+    tables : slipzone.lookup.Tables, optional
+        Edge tables (default the shipped ones).
+    n : int
+        Points per curve over the table range ``-g_I <= f <= -friction_min``.
+
+    Returns
+    -------
+    fig, ax
+        Lines labelled ``lambda_s, phi=<deg>``, ``lambda_I, phi=<deg>``, ``lambda_II, phi=<deg>``.
+    """
+    t = _tables(tables)
+    fig = Figure(figsize=(6.0, 4.5))
+    ax = fig.subplots()
+    for k, phi in enumerate(phi_degs):
+        w = t.williams(phi)
+        f = _f_grid(t, phi, n)
+        colour = f"C{k}"
+        ax.plot(f, t.lambda_s(f, phi), colour, label=f"lambda_s, phi={phi:g}")
+        ax.plot(f, np.full(f.shape, w.lambda_I), colour, ls="--", lw=0.8, label=f"lambda_I, phi={phi:g}")
+        ax.plot(f, np.full(f.shape, w.lambda_II), colour, ls=":", lw=0.8, label=f"lambda_II, phi={phi:g}")
+        ax.plot([-w.g_I], [w.lambda_I], colour, marker="o", ls="none")
+    ax.set_xlabel("f (signed, paper Fig. 1b; slip outwards)")
+    ax.set_ylabel("exponent, tractions ~ x**(lambda - 1)")
+    ax.set_title("Fig. 2: slipping exponent (eq. 4); adhesion limit f = -g_I marked")
+    ax.legend(fontsize=7, ncol=2)
+    ax.grid(alpha=0.3)
+    return fig, ax
+
+
+def fig5_slip_zone(phi_deg: float = 90.0, tables: Tables | None = None, n: int = _N_F) -> tuple[Figure, object]:
+    """Fig. 5: ``c0/d0`` (eq. 27) and the solved ``c/d0`` against ``f``, with the paper's ``c = 2.4 c0``.
+
+    Returns
+    -------
+    fig, ax
+        Log ``y``; lines labelled ``c0/d0 (eq. 27)``, ``c/d0 (solved)``, ``2.4 c0/d0 (paper Sec. 6)``.
+        ``f = -g_I`` (where both vanish) is left out.
+    """
+    t = _tables(tables)
+    f = _f_grid(t, phi_deg, n, open_lo=True)
+    c0 = t.c0_hat(f, phi_deg)
+    fig = Figure(figsize=(6.0, 4.5))
+    ax = fig.subplots()
+    ax.semilogy(f, c0, "k--", label="c0/d0 (eq. 27)")
+    ax.semilogy(f, t.c_hat(f, phi_deg), "C0", label="c/d0 (solved)")
+    ax.semilogy(f, PAPER_C_RATIO * c0, "C3:", label=f"{PAPER_C_RATIO} c0/d0 (paper Sec. 6)")
+    ax.set_xlabel("f (signed)")
+    ax.set_ylabel("slip-zone length / d0 (eq. 12)")
+    ax.set_title(f"Fig. 5: slip-zone length, phi = {phi_deg:g} deg")
+    ax.legend()
+    ax.grid(alpha=0.3, which="both")
+    return fig, ax
+
+
+def fig6_tractions(f: float = -0.4, phi_deg: float = 90.0, solution: EdgeSolution | None = None,
+                   tables: Tables | None = None, decades: tuple[float, float] = (-4.0, 2.0),
+                   n: int = 141) -> tuple[Figure, np.ndarray]:
+    """Fig. 6: interface tractions with the adhered and the slipping asymptotes, log axes.
+
+    Parameters
+    ----------
+    f : float
+        Signed coefficient of friction, ``-g_I < f < 0`` (paper: -0.4).
+    phi_deg : float
+        Edge angle, degrees.
+    solution : EdgeSolution, optional
+        A solved edge to draw (default ``solve(f, phi_deg)``; the fields use the
+        hp densities, about 1 s).
+    tables : slipzone.lookup.Tables, optional
+        Source of ``gamma`` for the slipping asymptote ``gamma x**(lambda_s - 1)``
+        (eq. 25), so the figure also shows that the table meets the traction.
+    decades : (float, float)
+        ``x/c`` from ``10**decades[0]`` to ``10**decades[1]``.
+    n : int
+        Points along the interface.
+
+    Returns
+    -------
+    fig, ax
+        ``ax[0]``: ``N_hat``, ``S_hat`` (eq. 25 normalisation, module docstring)
+        against ``x_hat`` on log-log axes, with ``adhered N``/``adhered S``
+        (eqs. 1, 3) and ``slipping N``/``slipping S`` (eq. 4, ``S = -f N``);
+        ``ax[1]``: ``S/N`` with ``-f`` and the adhered ratio.
+
+    Raises
+    ------
+    ValueError
+        If ``f`` is not a slipping friction of the edge, or outside the
+        table's range (``|f| >= friction_min``, 0.01 for the shipped tables).
+    """
+    sol = solve(f, phi_deg) if solution is None else solution
+    if sol.regime != "slipping":
+        raise ValueError(f"f={f!r} is not a slipping edge at phi_deg={phi_deg!r}: {sol.reason}")
+    t = _tables(tables)
+    gamma = float(t.gamma(sol.f, sol.phi_deg))
+    x = sol.c_hat * np.logspace(decades[0], decades[1], n)
+    N, S = sol.N(x), sol.S(x)
+    e1, e2 = x ** (sol.lambda_I - 1.0), x ** (sol.lambda_II - 1.0)
+    adhered_N, adhered_S = e1 + e2, sol.g_I * e1 + sol.g_II * e2
+    slipping_N = gamma * x ** (sol.lambda_s - 1.0)
+    fig = Figure(figsize=(11.0, 4.5))
+    ax = fig.subplots(1, 2)
+    ax[0].loglog(x, N, "C0", label="N (solved)")
+    ax[0].loglog(x, S, "C1", label="S (solved)")
+    ax[0].loglog(x, adhered_N, "C0--", lw=0.8, label="adhered N")
+    ax[0].loglog(x, adhered_S, "C1--", lw=0.8, label="adhered S")
+    ax[0].loglog(x, slipping_N, "C0:", label="slipping N")
+    ax[0].loglog(x, -sol.f * slipping_N, "C1:", label="slipping S")
+    ax[0].set_ylabel("traction / (K_I0 d0**(lambda_I - 1))  (eq. 25)")
+    ax[1].semilogx(x, S / N, "k", label="S/N (solved)")
+    ax[1].semilogx(x, adhered_S / adhered_N, "k--", lw=0.8, label="adhered S/N")
+    ax[1].semilogx(x, np.full(x.shape, -sol.f), "C3:", label="-f (friction law)")
+    ax[1].set_ylabel("S / N")
+    for a in ax:
+        a.axvline(sol.c_hat, color="grey", lw=0.8)
+        a.set_xlabel("x / d0 (eq. 13); grey line: c/d0")
+        a.legend(fontsize=8)
+        a.grid(alpha=0.3, which="both")
+    fig.suptitle(f"Fig. 6: tractions at f = {sol.f:g}, phi = {sol.phi_deg:g} deg "
+                 f"(c/d0 = {sol.c_hat:.4g}, gamma = {gamma:.4g})")
+    return fig, ax
+
+
+def fig7_gamma(phi_degs: tuple[float, ...] = (90.0,), tables: Tables | None = None,
+               n: int = _N_F) -> tuple[Figure, object]:
+    """Fig. 7: ``gamma(f) = K_s / (K_I0 d0**(lambda_I - lambda_s))`` (eq. 29) from the tables.
+
+    Returns
+    -------
+    fig, ax
+        Lines labelled ``gamma, phi=<deg>``; the paper's peak ``f = -0.09654``
+        (Sec. 6) as the vertical line labelled ``paper peak``.
+    """
+    t = _tables(tables)
+    fig = Figure(figsize=(6.0, 4.5))
+    ax = fig.subplots()
+    for k, phi in enumerate(phi_degs):
+        f = _f_grid(t, phi, n)
+        ax.plot(f, t.gamma(f, phi), f"C{k}", label=f"gamma, phi={phi:g}")
+    ax.axvline(PAPER_GAMMA_PEAK_F, color="grey", ls=":", label="paper peak")
+    ax.set_xlabel("f (signed)")
+    ax.set_ylabel("gamma = K_s / (K_I0 d0**(lambda_I - lambda_s))")
+    ax.set_title("Fig. 7: slipping intensity (eq. 29)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    return fig, ax
+
+
+def calibration_label(cal: Calibration) -> str:
+    """Short name of a calibration for figure titles: its ``source`` up to the first colon."""
+    return cal.source.split(":")[0] if cal.source else "user calibration"
+
+
+def _block_curves(frictions, q_over_fp, calibration, tables, attr: str) -> tuple[dict, Calibration]:
+    """Edge A's ``attr`` (proportional loading) at ``Q/P = -q_over_fp * friction`` for each friction,
+    and the calibration the lookup used (its default when ``calibration`` is None)."""
+    t = _tables(tables)
+    x = np.asarray(q_over_fp, dtype=float)
+    if x.ndim != 1 or x.size == 0 or not np.all(np.isfinite(x)):
+        raise ValueError(f"q_over_fp must be a non-empty 1-d array of finite numbers, got {q_over_fp!r}")
+    out, used = {}, None
+    for mu in frictions:
+        results = [t.square_block(mu, 1.0, -q * mu, 1.0, calibration) for q in x]
+        out[mu] = np.array([getattr(r.A, attr) for r in results])
+        used = results[0].calibration
+    return out, used
+
+
+def _block_figure(frictions, q_over_fp, calibration, tables, attr: str, ylabel: str, title: str, log: bool):
+    x = _Q_OVER_FP if q_over_fp is None else np.asarray(q_over_fp, dtype=float)
+    curves, cal = _block_curves(frictions, x, calibration, tables, attr)
+    fig = Figure(figsize=(6.0, 4.5))
+    ax = fig.subplots()
+    for k, (mu, y) in enumerate(curves.items()):
+        grow = x >= 0.0
+        ax.plot(x[grow], y[grow], f"C{k}", label=f"|f| = {mu:g}")
+        ax.plot(x[~grow], y[~grow], f"C{k}:", label=f"|f| = {mu:g}, receding (P, Q together)")
+    if log:
+        ax.set_yscale("log")
+        ax.axhline(C_OVER_A_MAX, color="grey", ls="--", lw=0.8, label=f"validity bound c/a = {C_OVER_A_MAX:g}")
+        ax.set_ylim(top=_C_OVER_A_TOP)
+    ax.set_xlabel("Q/(fP), f signed (> 0: Q < 0, edge A grows)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(f"{title}\ncalibration: {calibration_label(cal)}", fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3, which="both")
+    return fig, ax
+
+
+def fig8_block_slip_zone(frictions: tuple[float, ...] = (0.4, 0.45, 0.5),
+                         q_over_fp: np.ndarray | None = None,
+                         calibration: Calibration | None = None,
+                         tables: Tables | None = None) -> tuple[Figure, object]:
+    """Fig. 8: ``c/a`` of edge A of the square block against ``Q/(fP)`` (eqs. 5, 31 with the solved ``c/c0``).
+
+    Parameters
+    ----------
+    frictions : tuple of float
+        Coefficients of friction ``|f| > 0``.
+    q_over_fp : array_like, optional
+        Abscissa ``Q/(fP)`` with the signed ``f = -|f|`` (module docstring);
+        default 73 points from -0.9 to 0.9.
+    calibration : Calibration, optional
+        Loads-to-intensities map; default the lookup's default
+        (:func:`slipzone.lookup.square_block`), the one ``square_block.nc`` is
+        built with. Its name is in the title.
+    tables : slipzone.lookup.Tables, optional
+        Edge tables.
+
+    Returns
+    -------
+    fig, ax
+        Per friction two lines: ``|f| = <mu>`` for ``Q/(fP) >= 0`` (growing
+        edge) and a dotted one for the receding edge under proportional
+        loading; the validity bound ``C_OVER_A_MAX``. NaN where the model has
+        no slip zone (gross sliding, contact open); the axis stops at ``c/a = 10``.
+    """
+    return _block_figure(frictions, q_over_fp, calibration, tables, "c_over_a_proportional",
+                         "c / a (edge A)", "Fig. 8: slip zone of the square block", log=True)
+
+
+def fig9_block_intensity(frictions: tuple[float, ...] = (0.4, 0.45, 0.5),
+                         q_over_fp: np.ndarray | None = None,
+                         calibration: Calibration | None = None,
+                         tables: Tables | None = None) -> tuple[Figure, object]:
+    """Fig. 9: ``K_s a**(lambda_s - 1) / (P/2a)`` of edge A against ``Q/(fP)`` (eq. 32, exponent of eq. 29).
+
+    Parameters and lines as :func:`fig8_block_slip_zone`; the values are
+    negative (compressive, like ``N``).
+    """
+    return _block_figure(frictions, q_over_fp, calibration, tables, "K_s_hat_proportional",
+                         "K_s a**(lambda_s - 1) / (P/2a)  (edge A, < 0)",
+                         "Fig. 9: slipping intensity of the square block", log=False)
+
+
+def save_figure(fig: Figure, out_dir: str | os.PathLike, name: str,
+                formats: tuple[str, ...] = ("png", "pdf")) -> list[Path]:
+    """Write ``fig`` as ``out_dir/name.<format>`` for each format; returns the paths."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for fmt in formats:
+        path = out / f"{name}.{fmt}"
+        fig.savefig(path, dpi=150, bbox_inches="tight")
+        paths.append(path)
+    return paths
+
+
+def save_all(out_dir: str | os.PathLike, *, quick: bool = False, data_dir: str | os.PathLike | None = None,
+             formats: tuple[str, ...] = ("png", "pdf")) -> list[Path]:
+    """Write every figure of the issue (paper Figs. 2, 5-9, speed-accuracy chart, stability map).
+
+    Parameters
+    ----------
+    out_dir : path-like
+        Output directory (created).
+    quick : bool
+        Fewer points in the measured charts (seconds instead of minutes).
+    data_dir : path-like, optional
+        Directory holding ``speed_accuracy.json`` and ``stability.json`` written
+        by ``benchmarks/solver.py``; when a file is present its measurement is
+        drawn instead of measuring again.
+    formats : tuple of str
+        Matplotlib output formats.
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
+    from . import fig_methods, fig_stability
+
+    figures = {
+        "fig2_lambda_s": fig2_lambda_s,
+        "fig5_slip_zone": fig5_slip_zone,
+        "fig6_tractions": fig6_tractions,
+        "fig7_gamma": fig7_gamma,
+        "fig8_block_slip_zone": fig8_block_slip_zone,
+        "fig9_block_intensity": fig9_block_intensity,
+    }
+    paths = []
+    for name, make in figures.items():
+        fig, _ = make()
+        paths += save_figure(fig, out_dir, name, formats)
+    data = Path(data_dir) if data_dir is not None else None
+    speed = fig_methods.load_json(data / "speed_accuracy.json") if data and (data / "speed_accuracy.json").exists() \
+        else fig_methods.measure_speed_accuracy(**fig_methods.speed_settings(quick))
+    paths += save_figure(fig_methods.speed_accuracy_chart(speed)[0], out_dir, "speed_accuracy", formats)
+    stab = fig_methods.load_json(data / "stability.json") if data and (data / "stability.json").exists() \
+        else fig_stability.stability_data(**fig_stability.stability_settings(quick))
+    paths += save_figure(fig_stability.stability_map(stab)[0], out_dir, "stability_map", formats)
+    return paths
