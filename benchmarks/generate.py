@@ -14,7 +14,7 @@ import argparse
 import tempfile
 import time
 
-from slipzone.generator.tables import generate
+from slipzone.generator.tables import generate, shipped_dir
 from slipzone.lookup import load, load_square_block
 
 
@@ -22,15 +22,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--workers", type=int, default=1)
     args = parser.parse_args()
-    shipped = {"edge.nc": load().table.attrs["content_hash"],
-               "square_block.nc": load_square_block().attrs["content_hash"]}
+    shipped = {"edge.nc": load().table.attrs["content_hash"]}
+    for path in sorted(shipped_dir().glob("square_block*.nc")):
+        shipped[path.name] = load_square_block(path).attrs["content_hash"]
     with tempfile.TemporaryDirectory() as out:
         start = time.perf_counter()
         hashes = generate(out, workers=args.workers, progress=False)
         elapsed = time.perf_counter() - start
     print(f"generate, default settings, workers={args.workers}: {elapsed:.1f} s")
     for name, digest in hashes.items():
-        same = "identical to shipped" if digest == shipped[name] else f"DIFFERS from shipped {shipped[name]}"
+        same = "identical to shipped" if digest == shipped.get(name) else f"DIFFERS from shipped {shipped.get(name)}"
         print(f"  {name}: {digest} ({same})")
 
 
