@@ -139,3 +139,21 @@ def test_branch_fold_for_obtuse_edges():
     assert np.argmax(eigen.sliding_friction(lam, 150.0)) == 2
     with pytest.raises(ValueError):
         eigen.lambda_s(b.f_hi + 1e-6, 150.0)
+
+
+def test_eigen_command_prints_the_eigen_solutions(capsys):
+    """`slipzone eigen --phi-deg 100` prints the four Williams quantities and lambda_s rows of this module."""
+    from slipzone.generator.cli import main
+
+    assert main(["eigen", "--phi-deg", "100"]) == 0
+    out = capsys.readouterr().out
+    w = eigen.williams(100.0)
+    for name in ("lambda_I", "lambda_II", "g_I", "g_II"):
+        line = next(s for s in out.splitlines() if s.strip().startswith(name))
+        assert float(line.split("=")[1]) == pytest.approx(getattr(w, name), abs=1e-12)
+    rows = [s.split() for s in out.splitlines() if s.startswith("  ") and len(s.split()) == 2 and s.split()[0] != "f"]
+    assert len(rows) >= 5
+    for f, lam in rows:
+        assert float(lam) == pytest.approx(eigen.lambda_s(float(f), 100.0), abs=1e-11)
+    assert main(["eigen", "--phi-deg", "60"]) == 2
+    assert "phi_deg=60.0" in capsys.readouterr().err
