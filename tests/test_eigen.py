@@ -154,6 +154,8 @@ def test_eigen_command_prints_the_eigen_solutions(capsys):
     rows = [s.split() for s in out.splitlines() if s.startswith("  ") and len(s.split()) == 2 and s.split()[0] != "f"]
     assert len(rows) >= 5
     for f, lam in rows:
-        assert float(lam) == pytest.approx(eigen.lambda_s(float(f), 100.0), abs=1e-11)
+        # the -g_I row is printed with f rounded to 6 digits; its exponent is lambda_I exactly (Sec. 6)
+        exact = w.lambda_I if abs(float(f) + w.g_I) < 1e-6 else eigen.lambda_s(float(f), 100.0)
+        assert float(lam) == pytest.approx(exact, abs=1e-11)
     assert main(["eigen", "--phi-deg", "60"]) == 2
     assert "phi_deg=60.0" in capsys.readouterr().err
