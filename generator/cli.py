@@ -106,6 +106,29 @@ def _generate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _validate(args: argparse.Namespace) -> int:
+    from importlib import resources
+    from pathlib import Path
+
+    from .table_write import write_table
+    from .validate import FRICTIONS, LEVELS, Q_OVER_PS, build_ladder, describe, validity_dataset, validity_rows
+
+    ladder = build_ladder(tuple(args.level) if args.level else LEVELS)
+    print(f"frictional FE ladder: gradings {ladder.levels}, nodes {ladder.nodes}, "
+          f"seconds {[round(s, 1) for s in ladder.seconds]}", flush=True)
+    rows = validity_rows(ladder, tuple(args.friction) if args.friction else FRICTIONS,
+                         tuple(args.Q_over_P) if args.Q_over_P else Q_OVER_PS,
+                         report=lambda r, s: print(describe(r, s), flush=True))
+    ds = validity_dataset(rows, ladder, args.tolerance, command=["slipzone", *sys.argv[1:]])
+    if args.out:
+        target = Path(args.out) / "validity.nc"
+        print(f"wrote {target}: {write_table(ds, target)}")
+    else:
+        with resources.as_file(resources.files("slipzone.tables") / "validity.nc") as target:
+            print(f"wrote {target}: {write_table(ds, target)}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with every subcommand."""
     parser = argparse.ArgumentParser(prog="slipzone", description=__doc__.splitlines()[0])
@@ -135,6 +158,13 @@ def build_parser() -> argparse.ArgumentParser:
     from .fig_cli import add_figures_parser  # light: matplotlib is imported only when it runs
 
     add_figures_parser(sub)
+    p = sub.add_parser("validate", help="frictional FE against the lookup's slip zone; writes validity.nc ([fe] extra)")
+    p.add_argument("--out", help="output directory (default: the package's tables)")
+    p.add_argument("--level", type=float, action="append", help="mesh grading, coarse to fine (repeat; >= 3)")
+    p.add_argument("--friction", type=float, action="append", help="|f| (repeat; default the table's set)")
+    p.add_argument("--Q-over-P", dest="Q_over_P", type=float, action="append", help="Q/P (repeat)")
+    p.add_argument("--tolerance", type=float, default=0.1, help="accepted relative deviation (default 0.1)")
+    p.set_defaults(run=_validate)
     return parser
 
 

@@ -61,6 +61,14 @@ def critical_angle_deg() -> float:
     return math.degrees(a_c - math.pi)
 
 
+def _real_array(name: str, value) -> np.ndarray:
+    """``value`` as a float array, or ``ValueError`` naming ``name``."""
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+
+
 def _check_phi(phi_deg: float) -> float:
     phi_c = critical_angle_deg()
     try:
@@ -191,10 +199,9 @@ def _compliance(lam: np.ndarray, theta_free: float) -> np.ndarray:
 
     The wedge lies between the interface ``theta = 0`` and a free face
     ``theta_free``. On the interface it carries ``sigma_tt = lam p r**(lam-1)``
-    and ``sigma_rt = lam q r**(lam-1)``. Returns ``(c_p, c_q)`` with
-    ``2 mu u_theta(r, 0) = r**lam (c_p p + c_q q + kappa-terms)``; the columns are
-    for ``kappa = 0`` and ``kappa = 1`` so that the ``kappa`` dependence is explicit.
-    Shape ``(..., 2 kappa, 2 load)``.
+    and ``sigma_rt = lam q r**(lam-1)``. Returns ``(c_p, c_q)``, shape
+    ``(..., 2)``, with ``2 mu u_theta(r, 0) = r**lam (c_p p + c_q q)`` for
+    ``kappa = 0`` (see :func:`sliding_friction` for why ``kappa`` drops out).
     """
     lam = np.asarray(lam, dtype=float)
     rows = []
@@ -204,11 +211,8 @@ def _compliance(lam: np.ndarray, theta_free: float) -> np.ndarray:
     rhs = np.zeros(a_mat.shape[:-2] + (4, 2))
     rhs[..., 0, 0] = rhs[..., 1, 1] = 1.0
     coeffs = np.linalg.solve(a_mat, rhs)
-    out = []
-    for kappa in (0.0, 1.0):
-        u_t = np.moveaxis(np.array(displacement_rows(lam, 0.0, kappa)[1]), 0, -1)
-        out.append(np.einsum("...i,...ij->...j", u_t, coeffs))
-    return np.stack(out, axis=-2)
+    u_t = np.moveaxis(np.array(displacement_rows(lam, 0.0, 0.0)[1]), 0, -1)
+    return np.einsum("...i,...ij->...j", u_t, coeffs)
 
 
 def sliding_friction(lam, phi_deg: float = 90.0):
@@ -218,14 +222,16 @@ def sliding_friction(lam, phi_deg: float = 90.0):
     and a free outer face. For interface tractions ``N = p r**(lam-1)``,
     ``S = q r**(lam-1)`` the normal displacement of the interface is linear in
     ``(p, q)`` for each body; equating the punch's and the half-plane's and
-    putting ``q = -f p`` gives ``f`` explicitly. The ``kappa`` terms of the two
-    bodies cancel identically for similar materials (checked and returned as
-    part of the result only through this cancellation).
+    putting ``q = -f p`` gives ``f`` explicitly. For similar materials the
+    ``kappa`` terms of the displacement jump are proportional to the
+    ``kappa``-free ones with the same ratio, so ``f`` does not depend on
+    ``kappa`` and ``kappa = 0`` is used; ``tests/test_eigen.py`` checks this
+    against the roots of :func:`sliding_determinant` for ``kappa = 1.2, 2, 3``.
 
     Parameters
     ----------
     lam : float or array_like
-        Exponent(s), tractions ``~ r**(lam-1)``.
+        Exponent(s) in the singular range ``0 < lam < 1`` (tractions ``~ r**(lam-1)``).
     phi_deg : float, default 90
         Punch edge angle, degrees.
 
@@ -233,12 +239,19 @@ def sliding_friction(lam, phi_deg: float = 90.0):
     -------
     float or numpy.ndarray
         The signed ``f`` of the paper's Fig. 1(b).
+
+    Raises
+    ------
+    ValueError
+        ``lam`` not finite or outside ``0 < lam < 1`` (at ``lam = 0, 1`` the
+        Airy basis degenerates).
     """
     phi = _check_phi(phi_deg)
-    lam_arr = np.asarray(lam, dtype=float)
+    lam_arr = _real_array("lam", lam)
+    if not np.all((lam_arr > 0) & (lam_arr < 1)):
+        raise ValueError(f"lam={lam!r} must lie in the singular range 0 < lam < 1")
     diff = _compliance(lam_arr, phi) - _compliance(lam_arr, -math.pi)
-    # kappa = 0 column gives the kappa-free part; kappa enters as kappa * (col1 - col0).
-    c_p, c_q = diff[..., 0, 0], diff[..., 0, 1]
+    c_p, c_q = diff[..., 0], diff[..., 1]
     f = c_p / c_q
     return f if np.ndim(f) else float(f)
 
@@ -252,8 +265,27 @@ def sliding_determinant(lam: float, f: float, phi_deg: float = 90.0, kappa: floa
     in ``lam`` are the slipping exponents; it is the independent check on
     :func:`sliding_friction` and depends on ``kappa`` only through a non-zero
     factor.
+
+    Parameters
+    ----------
+    lam : float
+        Trial exponent (tractions ``~ r**(lam-1)``).
+    f : float
+        Signed coefficient of friction (Fig. 1b).
+    phi_deg : float, default 90
+        Punch edge angle, degrees.
+    kappa : float, default 2
+        Kolosov's constant of both bodies, ``1 <= kappa <= 3``.
+
+    Returns
+    -------
+    float
+        The determinant (zero at a slipping exponent).
     """
     phi = _check_phi(phi_deg)
+    lam, f, kappa = (float(_real_array(name, v)) for name, v in (("lam", lam), ("f", f), ("kappa", kappa)))
+    if not 1.0 <= kappa <= 3.0:
+        raise ValueError(f"kappa={kappa!r} must lie in 1 <= kappa <= 3 (Kolosov's constant)")
     z = np.zeros(4)
     tt_p, rt_p = traction_rows(lam, 0.0)
     tt_h, rt_h = tt_p, rt_p
@@ -328,7 +360,18 @@ def _branch(phi_deg: float) -> SlidingBranch:
 
 
 def sliding_branch(phi_deg: float = 90.0) -> SlidingBranch:
-    """The monotone branch of :func:`sliding_friction` containing ``lambda_I``."""
+    """The monotone branch of :func:`sliding_friction` containing ``lambda_I``.
+
+    Parameters
+    ----------
+    phi_deg : float, default 90
+        Punch edge angle, degrees.
+
+    Returns
+    -------
+    SlidingBranch
+        Its ends in ``lambda`` and in ``f`` (the valid range of :func:`lambda_s`).
+    """
     _check_phi(phi_deg)
     return _branch(float(phi_deg))
 
@@ -342,7 +385,10 @@ def lambda_s(f, phi_deg: float = 90.0):
         Coefficient of friction signed as in the paper (Fig. 1b): negative for
         outward slip of the punch, which is the only direction a slipping
         90-degree edge can take. Must lie inside the branch range
-        ``sliding_branch(phi_deg).f_lo < f < f_hi``.
+        ``sliding_branch(phi_deg).f_lo < f < f_hi``. The branch continues below
+        ``f = -g_I`` (``lambda_s < lambda_I``), where the eigenvalue exists but
+        the edge adheres (Sec. 2): the solver and the lookup then use
+        ``lambda_I``, not this value.
     phi_deg : float, default 90
         Punch edge angle, degrees.
 
@@ -359,7 +405,7 @@ def lambda_s(f, phi_deg: float = 90.0):
         gives the valid range for this ``phi_deg``).
     """
     branch = sliding_branch(phi_deg)
-    f_arr = np.asarray(f, dtype=float)
+    f_arr = _real_array("f", f)
     bad = ~np.isfinite(f_arr) | (f_arr <= branch.f_lo) | (f_arr >= branch.f_hi)
     if np.any(bad):
         value = float(f_arr[bad].flat[0]) if f_arr.ndim else float(f_arr)

@@ -8,8 +8,9 @@ is near ``g_I``. These meshes are graded without jumps (grading ``g``):
 
 * around each contact corner, out to ``r_s`` (a quarter of the smaller of the
   contact width and the corner's clearance from the far punch edges), a
-  structured log-polar grid: the corner, then rings
-  ``r_k = h_min a (1 + g)**k`` with one set of angles (step ``<= g`` in each
+  structured log-polar grid: the corner, a uniform core of rings at
+  ``h_min a, 2 h_min a, ...`` out to ``h_min a / g``, then rings growing by
+  ``1 + g`` (:func:`ring_radii`), all with one set of angles (step ``<= g`` in each
   sector of the body; the interface, the half-plane surface and the punch
   face are grid rays), each cell split into two triangles. Element size is
   ``g`` times the distance to the corner over every decade, and the interface
@@ -46,9 +47,17 @@ _SEED = 20260101
 
 
 def ring_radii(grading: float, h_min: float, r_max: float) -> np.ndarray:
-    """``0`` and the ring radii ``h_min (1 + grading)**k <= r_max``."""
-    n = int(math.floor(math.log(r_max / h_min) / math.log1p(grading) + 1e-9)) + 1
-    return np.concatenate([[0.0], h_min * (1.0 + grading) ** np.arange(n)])
+    """Ring radii about a corner up to ``r_max``: a uniform core, then geometric.
+
+    ``0, h_min, 2 h_min, ..., n h_min`` with ``n = ceil(1/grading)``, then
+    ``n h_min (1 + grading)**j``: the spacing grows smoothly from ``h_min``
+    (ratio of neighbouring spacings at most ``1 + grading``) and is
+    ``grading`` times the radius beyond the core.
+    """
+    n = int(math.ceil(1.0 / grading - 1e-9))
+    core = h_min * np.arange(n + 1)
+    m = int(math.floor(math.log(r_max / core[-1]) / math.log1p(grading) + 1e-9)) if r_max > core[-1] else 0
+    return np.concatenate([core[core <= r_max], core[-1] * (1.0 + grading) ** np.arange(1, m + 1)])
 
 
 def _point_segments(p: np.ndarray, a: np.ndarray, b: np.ndarray, chunk: int = 4096) -> np.ndarray:
@@ -108,7 +117,7 @@ def _split_edge(p: np.ndarray, q: np.ndarray, geom: Outline, grading: float, h_m
             s.append(s[-1] + max(grading * _corner_distance(geom, x[None])[0], h_min))
         s = np.asarray(s)
         s[-1] = length
-    if len(s) > 3:
+    if len(s) >= 3:
         if at_q and not at_p:
             if s[1] - s[0] < 0.5 * (s[2] - s[1]):
                 s = np.delete(s, 1)
@@ -192,8 +201,9 @@ def _check(points: np.ndarray, tri: np.ndarray, poly: np.ndarray, contact: np.nd
     order = contact[np.argsort(points[contact, 0])]
     missing = sum(tuple(sorted(p)) not in edge_set for p in zip(order[:-1], order[1:]))
     problems = []
-    if np.any(area <= 0.0):
-        problems.append(f"{np.count_nonzero(area <= 0)} inverted or degenerate triangles")
+    longest = np.max(np.stack([np.sum(d1**2, axis=1), np.sum(d2**2, axis=1), np.sum((d2 - d1) ** 2, axis=1)]), axis=0)
+    if np.any(area <= 1e-6 * longest):
+        problems.append(f"{np.count_nonzero(area <= 1e-6 * longest)} inverted or degenerate triangles")
     if abs(np.sum(np.abs(area)) - poly_area) > 1e-9 * poly_area:
         problems.append(f"area {np.sum(np.abs(area)):.12g} != outline area {poly_area:.12g}")
     if np.any(off > 1e-6 * scale):
@@ -206,7 +216,7 @@ def _check(points: np.ndarray, tri: np.ndarray, poly: np.ndarray, contact: np.nd
         raise RuntimeError(f"graded mesh (grading={grading}) is not conforming: " + "; ".join(problems))
 
 
-def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-6):
+def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-7):
     """Jump-free graded triangular mesh of a punch on the truncated half-plane.
 
     Parameters
@@ -217,8 +227,8 @@ def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-6):
         Element size over distance to the nearer contact corner,
         ``0.02 <= grading <= 0.5`` (the ring ratio minus one and the largest
         angular step in radians).
-    h_min : float, default 1e-6
-        Radius of the first ring about each corner, units of ``a``,
+    h_min : float, default 1e-7
+        Spacing of the uniform core rings about each corner, units of ``a``,
         ``0 < h_min < 1e-3``.
 
     Returns
@@ -245,7 +255,6 @@ def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-6):
     a = geom.half_width
     hm = h_min * a
     r_s = structured_radius(geom)
-    poly = geom.boundary_polygon(_N_ARC)
     zones, rims = [], []
     offset = 0
     for x0, mirror, phi in ((geom.x_left, 1.0, math.radians(geom.phi_left_deg)),
@@ -256,8 +265,11 @@ def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-6):
         offset += len(pts)
     zone_pts = np.vstack([z[0] for z in zones])
     r_rim = float(np.hypot(*(zone_pts[rims[0][0]] - geom.punch[0])))
-    beyond = lambda p: _corner_distance(geom, p) > r_rim * (1.0 + 1e-9)  # noqa: E731
-    boundary = np.vstack([_split_edge(p, q, geom, grading, hm) for p, q in zip(poly, np.roll(poly, -1, axis=0))])
+    beyond = lambda p: _corner_distance(geom, p) > r_rim * (1.0 + 1e-9)
+    n_arc = max(_N_ARC, int(math.ceil(math.pi / grading)))
+    poly = geom.boundary_polygon(n_arc)
+    boundary = np.vstack([poly[:n_arc]] + [_split_edge(p, q, geom, grading, hm)
+                                           for p, q in zip(poly[n_arc:], np.roll(poly, -1, axis=0)[n_arc:])])
     boundary = boundary[beyond(boundary)]
     mid = np.array([geom.centre, 0.0])
     contact = np.vstack([_split_edge(c, mid, geom, grading, hm) for c in geom.punch[:2]] + [mid[None]])

@@ -6,7 +6,7 @@ with ``k = f F_xyy + F_xxy + 1/(rho - 1)``, directly from the influence
 functions:
 
 * elements geometric towards the corner, ``tau_j = sigma**j`` down to
-  ``tau_min`` (1e-30 by default), on each ``b = tau**(lambda_s - 1) P(tau)``
+  ``tau_min`` (1e-40 by default), on each ``b = tau**(lambda_s - 1) P(tau)``
   with ``P`` a Legendre polynomial of degree ``p`` (the exact corner exponent of
   eq. 4 times a polynomial: hp refinement towards the corner singularity);
 * on the element touching ``t = 1``, ``b = (1 - tau)**(-1/2) P(tau)``, so that the
@@ -73,6 +73,7 @@ class HPMesh:
 
     @property
     def n_elements(self) -> int:
+        """Number of polynomial elements (the exact corner closure below ``tau_min`` not counted)."""
         return self.edges.size - 1
 
     def weight(self, e: int, tau: np.ndarray) -> np.ndarray:
@@ -80,6 +81,7 @@ class HPMesh:
         return (1.0 - tau) ** -0.5 if e == 0 else tau ** (self.lam_s - 1.0)
 
     def local(self, e: int, tau: np.ndarray) -> np.ndarray:
+        """Local coordinate ``u`` in ``[-1, 1]`` of ``tau`` on element ``e``."""
         hi, lo = self.edges[e], self.edges[e + 1]
         return (2.0 * tau - lo - hi) / (hi - lo)
 
@@ -106,10 +108,6 @@ class HPSolution:
     def beta(self) -> np.ndarray:
         """Coefficients of ``(1 - t)**(-1/2)`` at ``t = 1`` per forcing (``P(1)`` on the tip element)."""
         return self.coeffs[0].sum(axis=0)
-
-    def corner_amplitude(self, e: int) -> np.ndarray:
-        """``b / t**(lambda_s - 1)`` at the middle of element ``e`` (tends to the corner amplitude)."""
-        return legendre.legval(0.0, self.coeffs[e])
 
     def apply(self, t: np.ndarray, kernel) -> np.ndarray:
         """``int_0^1 b(tau) kernel(t/tau) dtau/tau`` at points ``t`` (regular kernel only), per forcing."""
@@ -266,7 +264,7 @@ def solve_densities(f: float, phi_deg: float, mus, mesh: HPMesh, influence) -> H
     matrix[-1, -1] = -1.0
     rhs = np.zeros((t.size + 1, len(mus)))
     rhs[:-1] = -(t[:, None] ** (np.asarray(mus)[None, :] - 1.0))
-    # rows span tens of decades (~ t**(lambda_s - 1)): equilibrate before the LU
+    # rows span tens of decades (~ t**(lambda_s - 1)): equilibrate before the SVD
     scale = np.append(t ** (1.0 - mesh.lam_s), 1.0)
     u_svd, sing, vt = np.linalg.svd(matrix * scale[:, None])
     keep = slice(0, sing.size - 1)

@@ -76,7 +76,7 @@ class EdgeFields:
 
     def __init__(self, dens: hp.HPSolution | None, f: float, w: eigen.Williams, c_hat: float):
         self._dens, self._f, self._w, self.c_hat = dens, f, w, c_hat
-        self._a = np.array([(f + w.g_I) * c_hat ** (w.lambda_I - 1.0), (f + w.g_II) * c_hat ** (w.lambda_II - 1.0)])
+        self._a = forcing_weights(f, w, c_hat) if c_hat > 0 else np.zeros(2)
 
     def at(self, c_hat: float) -> EdgeFields:
         """The same densities with another slip-zone length (not a solution unless ``beta = 0``)."""
@@ -210,10 +210,22 @@ class EdgeSolution:
 
     @cached_property
     def fields(self) -> EdgeFields:
-        """Tractions and slip along the interface (:class:`EdgeFields`), built on first use."""
+        """Tractions and slip along the interface (:class:`EdgeFields`), built on first use.
+
+        Raises
+        ------
+        ValueError
+            For a failed solution (``c_hat`` is NaN) and for the paper's scheme,
+            whose ``c`` is not the one at which hp densities would be bounded.
+        """
         w = eigen.williams(self.phi_deg)
         if self.regime == "adhered":
             return EdgeFields(None, self.f, w, 0.0)
+        if not math.isfinite(self.c_hat):
+            raise ValueError(f"no interface fields: the {self.method} solution failed ({self.reason})")
+        if self.method == "chebyshev":
+            raise ValueError("interface fields are built from hp densities, which are not the paper's scheme's "
+                             "solution at its c; solve with method='wiener-hopf' or 'hp'")
         dens = self.details.get("densities") or _hp_densities(self.f, self.phi_deg, w, self.lambda_s, _DEFAULT_N["hp"])
         return EdgeFields(dens, self.f, w, self.c_hat)
 
@@ -228,6 +240,11 @@ class EdgeSolution:
     def h(self, x_hat) -> np.ndarray:
         """Normalised slip at ``x_hat`` (see :class:`EdgeFields`)."""
         return self.fields.h(x_hat)
+
+
+def forcing_weights(f: float, w: eigen.Williams, c_hat: float) -> np.ndarray:
+    """``a_mu = (f + g_mu) c_hat**(mu - 1)``: the density is ``a_I b_I + a_II b_II`` (scaled eq. 14)."""
+    return np.array([(f + w.g_I) * c_hat ** (w.lambda_I - 1.0), (f + w.g_II) * c_hat ** (w.lambda_II - 1.0)])
 
 
 def c0_hat(f: float, w: eigen.Williams) -> float:
@@ -255,7 +272,7 @@ def _check_f(f: float, phi_deg: float) -> float:
     if not math.isfinite(value):
         raise ValueError(f"f={f!r} is not finite; f is the signed coefficient of friction, f < 0 at a slipping edge")
     w = eigen.williams(phi_deg)
-    if -w.g_I < value < 0.0 or value <= -w.g_I:
+    if value < 0.0:
         return value
     raise ValueError(
         f"f={value!r}: a slipping edge of angle {phi_deg} deg slips outwards, so f must be negative "
@@ -279,8 +296,7 @@ def _slip_zone(f: float, w: eigen.Williams, beta) -> tuple[float, float, float, 
     c_ratio = ratio ** (1.0 / (w.lambda_II - w.lambda_I))
     c0 = c0_hat(f, w)
     c = c_ratio * c0
-    a = np.array([(f + w.g_I) * c ** (w.lambda_I - 1.0), (f + w.g_II) * c ** (w.lambda_II - 1.0)])
-    return c0, c, c_ratio, a
+    return c0, c, c_ratio, forcing_weights(f, w, c)
 
 
 def _wiener_hopf(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, level: int):
@@ -373,7 +389,7 @@ def _chebyshev(f: float, phi_deg: float, w: eigen.Williams, lam_s: float, n: int
         raise ArithmeticError(f"paper scheme n={n}: corner slips of one sign, no admissible c for f={f}")
     c0 = c0_hat(f, w)
     c = 2.0 * c0 * ratio ** (1.0 / (w.lambda_II - w.lambda_I))
-    dens = phi @ np.array([(f + w.g_I) * (c / 2) ** (w.lambda_I - 1), (f + w.g_II) * (c / 2) ** (w.lambda_II - 1)])
+    dens = phi @ forcing_weights(f, w, c / 2)
     t = _CHEBYSHEV_GAMMA_DEPTH
     x = c * t
     n_x = x ** (w.lambda_I - 1) + x ** (w.lambda_II - 1) + np.sum(
@@ -435,7 +451,8 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
     """
     if method not in METHODS:
         raise ValueError(f"method={method!r} is not one of {METHODS}")
-    if n is not None and (not isinstance(n, (int, np.integer)) or n < {"wiener-hopf": 1, "hp": 4, "chebyshev": 4}[method]):
+    if n is not None and (isinstance(n, bool) or not isinstance(n, (int, np.integer))
+                          or n < {"wiener-hopf": 1, "hp": 4, "chebyshev": 4}[method]):
         raise ValueError(f"n={n!r} is not a valid resolution for method {method!r}")
     w = eigen.williams(phi_deg)
     f = _check_f(f, phi_deg)
@@ -446,13 +463,21 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
     with np.errstate(over="ignore", divide="ignore", invalid="ignore"):  # non-finite results are reported below
         try:
             (c0, c, c_ratio, gamma, h0), details = _RUN[method](f, phi_deg, w, lam_s, n)
-            (_, _, c_ratio2, gamma2, _), _ = _RUN[method](f, phi_deg, w, lam_s, _coarser(method, n))
         except ArithmeticError as exc:  # the method itself detected that it fails here
             nan = math.nan
             return EdgeSolution(
                 f, float(phi_deg), method, n, "slipping", lam_s, w.lambda_I, w.lambda_II, w.g_I, w.g_II,
                 c0_hat(f, w), nan, nan, nan, nan, nan, nan, False, f"{method} failed: {exc}",
                 reverse_slip_onset(f, w),
+            )
+        try:
+            (_, _, c_ratio2, gamma2, _), _ = _RUN[method](f, phi_deg, w, lam_s, _coarser(method, n))
+        except ArithmeticError as exc:  # the answer stands, but its error cannot be estimated
+            return EdgeSolution(
+                f, float(phi_deg), method, n, "slipping", lam_s, w.lambda_I, w.lambda_II, w.g_I, w.g_II,
+                c0, c, c_ratio, gamma, h0, math.nan, math.nan, False,
+                f"error estimate unavailable: the comparison run at n={_coarser(method, n)} failed ({exc})",
+                reverse_slip_onset(f, w), details,
             )
     error = abs(c_ratio2 - c_ratio) / c_ratio
     # Near the adhesion limit gamma is a product of (f + g_I) and 1/(lambda_I - lambda_s), both -> 0: the
@@ -466,8 +491,9 @@ def solve(f: float, phi_deg: float = 90.0, *, method: str = "wiener-hopf", n: in
     if not all(map(math.isfinite, (c0, c, c_ratio, gamma, h0))):
         converged = False
         reason = (
-            f"non-finite result (c0/d0 = {c0:.3g}, c/d0 = {c:.3g}, gamma = {gamma:.3g}): lambda_II - lambda_I = "
-            f"{w.lambda_II - w.lambda_I:.3g} is too small for the d0 normalisation (eq. 12) near the crack limit"
+            f"non-finite result (c0/d0 = {c0:.3g}, c/d0 = {c:.3g}, gamma = {gamma:.3g}, h0_hat = {h0:.3g}); "
+            f"lambda_II - lambda_I = {w.lambda_II - w.lambda_I:.3g} (the d0 normalisation of eq. 12 over- or "
+            "underflows as it tends to 0 near the crack limit)"
         )
     return EdgeSolution(
         f, float(phi_deg), method, n, "slipping", lam_s, w.lambda_I, w.lambda_II, w.g_I, w.g_II,

@@ -51,6 +51,7 @@ from .checks import require_finite, require_friction, require_positive
 from .interp import ArrayLike, HermiteTable
 from .regimes import ADHERED, C_OVER_A_MAX, CONTACT_OPEN, EDGE_OPEN, SLIP_ZONE_TOO_LARGE, SLIPPING
 from .table_io import Table
+from .validity import Validity, shipped_validity
 
 __all__ = ["EdgeTables", "EdgeResult", "Williams", "INTERPOLATED", "DESIGN"]
 
@@ -126,6 +127,11 @@ class EdgeResult:
         estimate of the angle plus the table's measured interpolation error.
     notes : tuple of str
         Validity remarks (reverse slip, unchecked ``c/a``).
+    validity : Validity or None
+        With a body length ``a`` and a slip zone: the expected deviation of
+        ``c`` at this ``c/a`` from the frictional FE measurements of
+        ``tables/validity.nc`` (:meth:`slipzone.lookup.validity.ValidityTable.envelope`,
+        the square block's envelope); None otherwise.
     """
 
     regime: str
@@ -149,6 +155,7 @@ class EdgeResult:
     c_rel_error: float = _NAN
     K_s_rel_error: float = _NAN
     notes: tuple = ()
+    validity: Validity | None = None  # hook: issue 8 (validity table)
 
     @property
     def valid(self) -> bool:
@@ -359,9 +366,11 @@ class EdgeTables:
             return EdgeResult(SLIPPING, f"friction={mu:.6g} < g_I={w.g_I:.6g}: slip zone c={c:.6g} at the edge",
                               notes=tuple(notes), **values, **base)
         c_over_a = c / length
+        valid = shipped_validity().envelope(c_over_a)
         if c_over_a > C_OVER_A_MAX:
             return EdgeResult(SLIP_ZONE_TOO_LARGE, f"c/a={c_over_a:.6g} > C_OVER_A_MAX={C_OVER_A_MAX:g}: the slip "
                               "zone reaches beyond the two-term asymptotic field", c_over_a=c_over_a,
-                              notes=tuple(notes), **values, **base)
+                              notes=tuple(notes), validity=valid, **values, **base)
         return EdgeResult(SLIPPING, f"friction={mu:.6g} < g_I={w.g_I:.6g}: slip zone c/a={c_over_a:.6g} "
-                          f"<= {C_OVER_A_MAX:g}", c_over_a=c_over_a, notes=tuple(notes), **values, **base)
+                          f"<= {C_OVER_A_MAX:g}", c_over_a=c_over_a, notes=tuple(notes), validity=valid,
+                          **values, **base)

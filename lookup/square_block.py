@@ -38,7 +38,8 @@ from functools import lru_cache
 from .calibration import Calibration
 from .checks import require_finite, require_friction, require_positive
 from .edge import EdgeResult, EdgeTables
-from .regimes import CONTACT_OPEN, EDGE_OPEN, GROSS_SLIDING, SLIPPING
+from .regimes import CONTACT_OPEN, EDGE_OPEN, GROSS_SLIDING, SLIP_ZONE_TOO_LARGE, SLIPPING
+from .validity import Validity, shipped_validity
 
 __all__ = ["BlockEdge", "SquareBlockResult", "square_block_state"]
 
@@ -78,6 +79,13 @@ class BlockEdge:
         The full edge state under proportional loading (None for gross
         sliding), in units of ``a``: its lengths are over ``a`` and its
         intensities are ``K a**(lambda - 1)`` (the rows of eq. 5).
+    validity : Validity or None
+        Expected deviation of the asymptotic ``c`` from the frictional FE
+        measurements of ``tables/validity.nc`` (:mod:`slipzone.lookup.validity`),
+        for proportional loading: with slipzone's default calibration the
+        measured deviation at this ``(|f|, Q/P)`` and edge, otherwise the
+        ``c/a`` envelope at ``c_over_a_proportional``. None where the edge has no
+        slip zone (adhered, open, gross sliding).
     """
 
     name: str
@@ -91,6 +99,7 @@ class BlockEdge:
     K_s_hat_proportional: float
     c_over_a_P_first: float
     state: EdgeResult | None
+    validity: Validity | None = None  # hook: issue 8 (validity table)
 
 
 @dataclass(frozen=True)
@@ -142,6 +151,16 @@ def _edge(tables: EdgeTables, cal: Calibration, mu: float, P: float, Q: float, a
     return tables.edge(mu, *cal.intensities(P / a, Q / a, 1.0), phi_deg=cal.phi_deg, a=1.0)
 
 
+def _validity(cal: Calibration, friction: float, q_over_p: float, name: str, state: EdgeResult) -> Validity | None:
+    """Hook (issue 8): the measured validity of a slipping edge, proportional loading."""
+    if state.regime not in (SLIPPING, SLIP_ZONE_TOO_LARGE) or not math.isfinite(state.c):
+        return None
+    table = shipped_validity()
+    if cal == Calibration.square_block("trailing"):
+        return table.square_block(friction, q_over_p, name)
+    return table.envelope(state.c)
+
+
 def square_block_state(
     tables: EdgeTables, friction: float, P: float, Q: float, a: float, calibration: Calibration | None = None
 ) -> SquareBlockResult:
@@ -189,15 +208,17 @@ def square_block_state(
     for name, q in (("A", Q), ("B", -Q)):
         state = _edge(tables, cal, mu, P, q, a)
         c_prop, k_prop = _c_over_a(state), _K_s_hat(state, P, a)
+        valid = _validity(cal, mu, Q / P, name, state)
         receding = growing is not None and growing != name
         if receding:
             c_first = _c_over_a(_edge(tables, cal, mu, P, 0.0, a))
             reason = (f"receding edge: its state depends on the loading history. P and Q raised together: "
                       f"{state.regime}, c/a={c_prop:.4g}; P first, then |Q| increased monotonically (paper "
                       f"Sec. 3): the edge sticks with the slip zone of P alone, c/a={c_first:.4g}")
-            edges.append(BlockEdge(name, state.regime, reason, False, True, _NAN, _NAN, c_prop, k_prop, c_first, state))
+            edges.append(BlockEdge(name, state.regime, reason, False, True, _NAN, _NAN, c_prop, k_prop, c_first, state,
+                                   valid))
         else:
             reason = state.reason if state.regime != SLIPPING or growing is None else "growing edge: " + state.reason
             edges.append(BlockEdge(name, state.regime, reason, name == growing, False, c_prop, k_prop,
-                                   c_prop, k_prop, c_prop, state))
+                                   c_prop, k_prop, c_prop, state, valid))
     return SquareBlockResult(mu, P, Q, a, cal, edges[0], edges[1], growing)

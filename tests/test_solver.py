@@ -35,11 +35,25 @@ def test_gamma_peak_matches_section_6(w90):
     assert f_peak == pytest.approx(f_half, abs=1e-2)
     assert solver.solve(f_half).gamma == pytest.approx(gamma_peak, rel=1e-3)
     assert gamma_peak == pytest.approx(1.98, abs=0.01)
+    # the converged peak value (1.9896) is pinned by the independent hp method, not by the paper's rounding
+    assert solver.solve(f_peak, method="hp").gamma == pytest.approx(gamma_peak, rel=1e-8)
+
+
+def test_gamma_is_the_corner_plateau_of_eq_25(w90):
+    """Eq. (25): gamma = N_hat x_hat**(1 - lambda_s) as x_hat -> 0. The solver's gamma comes from the residue
+    of the Mellin solution at lambda_s; the plateau is read here from the hp densities' normal traction,
+    an independent route, deep in the corner where the next corner term is below 1e-6."""
+    s = solver.solve(-0.45)
+    x = s.c_hat * np.array([1e-16, 1e-20])
+    plateau = s.N(x) * x ** (1 - s.lambda_s)
+    np.testing.assert_allclose(plateau, s.gamma, rtol=1e-6)
 
 
 def test_gamma_normalisation_is_dimensionally_consistent(w90):
-    """PHYSICS.md note 10: K_s = gamma K_I0 d0**(lambda_I - lambda_s). Where the exponent ratio is 1/2 this
-    must reduce to |K_s| = gamma sqrt(K_I0 K_II0) for any K's of the same sign, as Sec. 6 states."""
+    """PHYSICS.md note 10, the dimensional consequence of eq. (25): K_s = gamma K_I0 d0**(lambda_I - lambda_s)
+    has the units of K_I0 L**(lambda_I - lambda_s) = F L**(-1-lambda_s), those of eq. (4); where the exponent
+    ratio is 1/2 it reduces to |K_s| = gamma sqrt(K_I0 K_II0) for any K's of one sign, as Sec. 6 states
+    (eqs. 29 and 30, with d0**(lambda_I - lambda_s) and its reciprocal exponent, cannot both hold)."""
     f = minimize_scalar(lambda f: abs((eigen.lambda_s(f) - w90.lambda_I) / (w90.lambda_II - w90.lambda_I) - 0.5),
                         bounds=(-0.2, -0.02), method="bounded", options={"xatol": 1e-12}).x
     s = solver.solve(f)
@@ -113,6 +127,12 @@ def test_bad_method():
 
 
 # --- the independent hp method, the paper's scheme, and the inequalities (22) ---------------------
+
+
+def test_headline_value_by_two_methods():
+    """The README's c/c0 = 2.800 at f = -0.4 (90 deg): Wiener-Hopf and hp agree to 1e-10 in c/c0."""
+    wh, hp = solver.solve(-0.4), solver.solve(-0.4, method="hp", n=12)
+    assert hp.c_ratio == pytest.approx(wh.c_ratio, rel=1e-10)
 
 
 @pytest.mark.parametrize(("phi_deg", "f"), [(90.0, -0.5), (90.0, -0.3), (100.0, -0.4)])

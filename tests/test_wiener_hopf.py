@@ -1,6 +1,5 @@
 """The Wiener-Hopf factorisation machinery on symbols with known factors."""
 
-import numpy as np
 import pytest
 from scipy.special import beta as beta_fn
 from scipy.special import gamma
