@@ -11,20 +11,21 @@ fastest).
 
 Tabulated from the solver (:func:`slipzone.generator.solver.solve`) and
 interpolated by the lookup: ``lambda_s``, ``c_ratio``, ``gamma_c``, ``h0_c``
-(smooth forms of ``gamma`` and ``h0_hat``, see :mod:`slipzone.lookup.edge`),
-``reverse_slip_inv``; stored at the nodes only: the solver's own ``gamma`` and
+(smooth forms of ``gamma`` and ``h0_hat``, see :mod:`slipzone.lookup.edge`);
+stored at the nodes only: the solver's own ``gamma`` and
 ``h0_hat`` (reference) and its error estimates ``c_ratio_error``,
 ``gamma_error`` (the lookup uses their maximum per angle as a bound). Per
 angle (closed form, :func:`slipzone.generator.eigen.williams`): ``lambda_I``,
 ``lambda_II``, ``g_I``, ``g_II``. Everything else (``d0`` eq. 12, ``c0/d0`` eq. 27,
-``c = c_ratio c0``, ``gamma``, ``h0_hat``, ``K_s`` eq. 29) is closed form in
+``c = c_ratio c0``, ``gamma``, ``h0_hat``, ``K_s`` eq. 29, and the outer-field
+reverse-slip onset of :func:`slipzone.generator.solver.reverse_slip_onset`, which
+has a kink at ``f = g_II`` that no interpolant should cross) is closed form in
 those and is computed at lookup time, exactly.
 
 The first node is the adhesion limit ``f = -g_I``, where the solver returns
 the adhered state and its ``gamma`` loses accuracy like ``1e-16 / (f + g_I)``
 (cancellation near the pole at ``lambda_s = lambda_I``). There ``lambda_s =
-lambda_I`` and ``gamma_c = 1`` exactly; ``c_ratio``, ``h0_c`` and
-``reverse_slip_inv`` are the linear Richardson extrapolation of the solver at
+lambda_I`` and ``gamma_c = 1`` exactly; ``c_ratio`` and ``h0_c`` are the linear Richardson extrapolation of the solver at
 ``f + g_I = e0, 2 e0`` (``e0 = LIMIT_STEP * g_I``), whose own correction is
 added to the error estimate; the exact limits are checked against the same
 extrapolation.
@@ -74,7 +75,7 @@ NODE_TOLERANCE = 1e-8
 """Largest solver error estimate accepted at a node (relative). The solver's own, stricter tolerance also
 reflects the rounding of ``f + g_I`` near the adhesion limit, which the tables need not resolve."""
 
-RECORD = ("lambda_s", "c_ratio", "gamma", "h0_hat", "c_ratio_error", "gamma_error", "reverse_slip_inv", "c_hat")
+RECORD = ("lambda_s", "c_ratio", "gamma", "h0_hat", "c_ratio_error", "gamma_error", "c_hat")
 """Fields of one solved grid point, in the order :func:`solve_record` returns them."""
 
 
@@ -142,11 +143,9 @@ def solve_record(task: tuple) -> tuple[float, ...]:
     if not (sol.error <= NODE_TOLERANCE and sol.gamma_error <= NODE_TOLERANCE):
         raise RuntimeError(f"solver error estimate above {NODE_TOLERANCE:g} at f={f!r}, phi_deg={phi_deg!r}: "
                            f"{sol.error:.2e} (c/c0), {sol.gamma_error:.2e} (gamma); {sol.reason}")
-    x_rev = float(sol.x_reverse_hat)
     if sol.regime != "slipping":
         raise RuntimeError(f"solver returned regime {sol.regime!r} at f={f!r}, phi_deg={phi_deg!r}: {sol.reason}")
-    rec = (sol.lambda_s, sol.c_ratio, sol.gamma, sol.h0_hat, sol.error, sol.gamma_error,
-           0.0 if math.isinf(x_rev) else 1.0 / x_rev, sol.c_hat)
+    rec = (sol.lambda_s, sol.c_ratio, sol.gamma, sol.h0_hat, sol.error, sol.gamma_error, sol.c_hat)
     rec = tuple(float(v) for v in rec)
     if not all(math.isfinite(v) for v in rec):
         raise RuntimeError(f"solver returned a non-finite value at f={f!r}, phi_deg={phi_deg!r}: {rec}")
@@ -172,16 +171,12 @@ _META = {
                "outward slip (h < 0, K_I0 < 0); the lookup computes it as h0_c * (c/d0)**lambda_II"),
     "c_ratio_error": ("solver's relative error estimate of c_ratio", "relative, dimensionless, >= 0"),
     "gamma_error": ("solver's relative error estimate of gamma", "relative, dimensionless, >= 0"),
-    "reverse_slip_inv": ("d0 / x_reverse: inverse distance where the stick inequality |S| <= |f||N| first fails "
-                         "beyond the slip zone (reverse slip would start)",
-                         "x_reverse normalised by d0 (eq. 12); 0 where it never fails (|f| >= |g_II|); >= 0"),
 }
 _STORED = INTERPOLATED + ("gamma", "h0_hat", "c_ratio_error", "gamma_error")
 _PROVENANCE = {
     "lambda_s": "solver (EdgeSolution.lambda_s, the root of slipzone.generator.eigen.lambda_s)",
     "gamma_c": "solver: EdgeSolution.gamma * EdgeSolution.c_hat**(lambda_s - lambda_I)",
     "h0_c": "solver: EdgeSolution.h0_hat / EdgeSolution.c_hat**lambda_II",
-    "reverse_slip_inv": "solver: 1 / EdgeSolution.x_reverse_hat (0 where inf)",
 }
 
 
@@ -206,7 +201,6 @@ def _limit_node(pair: np.ndarray, w, phi_deg: float) -> dict[str, float]:
     node["c_ratio_error"] = float(max(one["c_ratio_error"], two["c_ratio_error"])
                                   + abs(one["c_ratio"] - ext["c_ratio"]) / ext["c_ratio"])
     node["gamma_error"] = float(max(one["gamma_error"], two["gamma_error"]))
-    node["reverse_slip_inv"] = max(node["reverse_slip_inv"], 0.0)
     return node
 
 
@@ -320,10 +314,6 @@ def build_edge_dataset(
         if errors[name] > INTERPOLATION_TOLERANCE:
             raise RuntimeError(f"interpolation error of {name} is {errors[name]:.3g} > {INTERPOLATION_TOLERANCE:g}: "
                                f"increase n_nodes (now {n_f})")
-    interp = [tables.interpolate("reverse_slip_inv", ms, p) for p, ms in zip(grid.phi_degs, mids)]
-    errors["reverse_slip_inv"] = max(
-        float(np.max(np.abs(v - at_mid[i]["reverse_slip_inv"])) / max(np.max(stored["reverse_slip_inv"][i]), 1e-300))
-        for i, v in enumerate(interp))
     for k in _STORED:
         long_name, norm = _META[k]
         attrs = {"long_name": long_name, "units": "1", "normalisation": norm,

@@ -20,8 +20,9 @@ Conventions (paper; frame of :mod:`slipzone.generator.wedge`)
   wrong sign, PHYSICS.md note 10). ``K_s`` has the sign of ``K_I0`` (negative).
 
 Tabulated (from the solver; :mod:`slipzone.generator.solver`) and
-interpolated in ``f``: ``lambda_s``, ``c_ratio``, ``reverse_slip_inv`` and two
-smooth forms of ``gamma`` and ``h0_hat``:
+interpolated in ``f``: ``lambda_s``, ``c_ratio`` and two
+smooth forms of ``gamma`` and ``h0_hat`` (the reverse-slip onset is closed form,
+:func:`x_reverse_hat_outer`):
 
 * ``gamma_c = K_s / (K_I0 c**(lambda_I - lambda_s)) = gamma * c_hat**(lambda_s - lambda_I)``,
   the slipping intensity normalised by the slip-zone length instead of
@@ -49,13 +50,22 @@ import numpy as np
 
 from .checks import require_finite, require_friction, require_positive
 from .interp import ArrayLike, HermiteTable
-from .regimes import ADHERED, C_OVER_A_MAX, CONTACT_OPEN, EDGE_OPEN, SLIP_ZONE_TOO_LARGE, SLIPPING
+from .regimes import (
+    ADHERED,
+    C_OVER_A_MAX,
+    CONTACT_OPEN,
+    EDGE_OPEN,
+    REVERSE_SLIP,
+    REVERSE_SLIP_FACTOR,
+    SLIP_ZONE_TOO_LARGE,
+    SLIPPING,
+)
 from .table_io import Table
 from .validity import Validity, shipped_validity
 
-__all__ = ["EdgeTables", "EdgeResult", "Williams", "INTERPOLATED", "DESIGN"]
+__all__ = ["EdgeTables", "EdgeResult", "Williams", "INTERPOLATED", "DESIGN", "x_reverse_hat_outer"]
 
-INTERPOLATED = ("lambda_s", "c_ratio", "gamma_c", "h0_c", "reverse_slip_inv")
+INTERPOLATED = ("lambda_s", "c_ratio", "gamma_c", "h0_c")
 """Variables of ``edge.nc`` over ``(phi_deg, node)`` that the lookup interpolates in ``f``."""
 
 DESIGN = ("lambda_s", "c_ratio", "gamma", "h0_hat")
@@ -63,6 +73,20 @@ DESIGN = ("lambda_s", "c_ratio", "gamma", "h0_hat")
 ``interpolation_error_max`` of the variable of that name)."""
 
 _NAN = float("nan")
+
+
+def x_reverse_hat_outer(f: ArrayLike, w: "Williams") -> ArrayLike:
+    """``x/d0`` where the adhered outer field first reaches ``S/N = f`` (reverse slip).
+
+    From eqs. (1), (3): ``(g_I - f) x**(lambda_I-1) + (g_II - f) x**(lambda_II-1) = 0``, a root
+    only for ``f > g_II`` (``|f| < |g_II|``); ``inf`` otherwise. The slip zone's own field is
+    neglected (``slipzone.generator.solver.reverse_slip_onset``, same formula).
+    """
+    f_arr = np.asarray(f, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = -(w.g_I - f_arr) / (w.g_II - f_arr)
+        out = np.where(f_arr > w.g_II, np.abs(ratio) ** (1.0 / (w.lambda_II - w.lambda_I)), np.inf)
+    return out if out.ndim else float(out)
 
 
 @dataclass(frozen=True)
@@ -267,11 +291,12 @@ class EdgeTables:
         return tabs["h0_c"].at(i, t) * (tabs["c_ratio"].at(i, t) * self._c0_hat(f, w)) ** w.lambda_II
 
     def x_reverse_hat(self, f: ArrayLike, phi_deg: float = 90.0) -> ArrayLike:
-        """``x_reverse / d0`` where reverse slip would start; ``inf`` if never; ``f`` signed."""
-        inv = np.asarray(self.interpolate("reverse_slip_inv", f, phi_deg))
-        with np.errstate(divide="ignore"):
-            out = np.where(inv > 0.0, 1.0 / inv, np.inf)
-        return out if out.ndim else float(out)
+        """``x_reverse / d0`` where reverse slip would start; ``inf`` if never; ``f`` signed.
+
+        Closed form from the outer field (:func:`x_reverse_hat_outer`), for ``f`` in the table's range.
+        """
+        self.interpolate("lambda_s", f, phi_deg)  # validates f against the table's range
+        return x_reverse_hat_outer(f, self.williams(phi_deg))
 
     # -- the design question ------------------------------------------------
     def edge(
@@ -346,12 +371,11 @@ class EdgeTables:
         c0_hat = self._c0_hat(f, w)
         c_hat = c_ratio * c0_hat
         gamma = tab["gamma_c"].at(j, t) * c_hat ** (w.lambda_I - lam)
-        inv = tab["reverse_slip_inv"].at(j, t)
         err = self.interpolation_error
         values = dict(
             lambda_s=lam, gamma=gamma, K_s=gamma * k1 * d0 ** (w.lambda_I - lam), d0=d0, c0=c0_hat * d0,
             c=c_hat * d0, c_ratio=c_ratio, h0_hat=tab["h0_c"].at(j, t) * c_hat**w.lambda_II,
-            x_reverse=d0 / inv if inv > 0.0 else math.inf,
+            x_reverse=d0 * x_reverse_hat_outer(f, w),
             c_rel_error=self._solver_error[i]["c_ratio"] + err["c_ratio"],
             K_s_rel_error=self._solver_error[i]["gamma"] + err["gamma"],
         )
@@ -361,6 +385,11 @@ class EdgeTables:
             notes.append(f"friction={mu:.6g} < |g_II|={abs(w.g_II):.6g}: the stick inequality fails again at "
                          f"x={x_reverse:.6g} (x/d0={x_reverse / d0:.6g}); a reverse slip zone starts there "
                          "unless the body ends first")
+        if x_reverse < REVERSE_SLIP_FACTOR * c:
+            return EdgeResult(REVERSE_SLIP, f"friction={mu:.6g} < |g_II|={abs(w.g_II):.6g} and the outer field slips "
+                              f"back at x={x_reverse:.6g} < {REVERSE_SLIP_FACTOR:g} c = {REVERSE_SLIP_FACTOR * c:.6g}: "
+                              "no single slip zone with stick beyond it (eq. 22)",
+                              c_over_a=c / length if length is not None else _NAN, notes=tuple(notes), **values, **base)
         if length is None:
             notes.append("no body length a given: c/a not checked against C_OVER_A_MAX")
             return EdgeResult(SLIPPING, f"friction={mu:.6g} < g_I={w.g_I:.6g}: slip zone c={c:.6g} at the edge",

@@ -14,6 +14,8 @@ __all__ = [
     "CONTACT_OPEN",
     "GROSS_SLIDING",
     "SLIP_ZONE_TOO_LARGE",
+    "REVERSE_SLIP",
+    "REVERSE_SLIP_FACTOR",
     "REGIMES",
     "REGIME_FLAG",
     "C_OVER_A_MAX",
@@ -35,7 +37,19 @@ SLIP_ZONE_TOO_LARGE = "slip-zone-too-large"
 """``c/a > C_OVER_A_MAX`` (or ``c`` unbounded): the slip zone reaches out of the
 region where the two adhered Williams terms describe the field."""
 
-REGIMES = (SLIPPING, ADHERED, EDGE_OPEN, CONTACT_OPEN, GROSS_SLIDING, SLIP_ZONE_TOO_LARGE)
+REVERSE_SLIP = "reverse-slip"
+"""``|f| < |g_II|`` and the outer field slips back (``S/N = f``) within
+``REVERSE_SLIP_FACTOR * c`` of the corner: the stick zone between the slip zone
+and a reverse slip zone is shorter than the slip zone itself, so the model's
+single slip zone with stick beyond it (eq. 22) does not hold."""
+
+REVERSE_SLIP_FACTOR = 2.0
+"""``x_reverse / c`` below which the regime is :data:`REVERSE_SLIP`. With the slip
+zone's own field the onset moves out (e.g. from 0.63 c to 1.11 c at 100 deg,
+f = -0.02, ``EdgeFields.reverse_slip_onset``), so the outer-field value is
+compared with twice ``c``."""
+
+REGIMES = (SLIPPING, ADHERED, EDGE_OPEN, CONTACT_OPEN, GROSS_SLIDING, SLIP_ZONE_TOO_LARGE, REVERSE_SLIP)
 REGIME_FLAG = {name: i for i, name in enumerate(REGIMES)}
 """Integer flag of each regime (position in :data:`REGIMES`)."""
 

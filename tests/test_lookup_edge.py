@@ -11,6 +11,7 @@ from slipzone import lookup
 from slipzone.generator.eigen import williams
 from slipzone.generator.solver import solve
 from slipzone.lookup.regimes import (
+    REVERSE_SLIP,
     ADHERED,
     C_OVER_A_MAX,
     CONTACT_OPEN,
@@ -164,7 +165,7 @@ _K = st.floats(min_value=-1e6, max_value=-1e-6)
 @given(friction=st.floats(min_value=-_HI, max_value=10.0), k1=_K, k2=_K)
 def test_any_finite_input_in_range_gives_finite_results(friction, k1, k2):
     r = lookup.edge(friction, k1, k2)
-    assert r.regime in (SLIPPING, ADHERED)
+    assert r.regime in (SLIPPING, ADHERED, REVERSE_SLIP)
     for name in ("lambda_s", "gamma", "K_s", "d0", "c0", "c", "c_rel_error", "K_s_rel_error"):
         assert math.isfinite(getattr(r, name)), name
     assert r.c >= 0.0 and r.K_s < 0.0
@@ -176,3 +177,24 @@ def test_any_finite_input_in_range_gives_finite_results(friction, k1, k2):
 def test_any_input_outside_the_table_raises(f):
     with pytest.raises(ValueError, match="outside the table"):
         lookup.gamma(f)
+
+
+def test_reverse_slip_onset_across_g_II():
+    """The outer-field reverse-slip onset is closed form at lookup time and has a kink at f = g_II: just
+    below |g_II| it equals the solver's value, just above it there is none (no interpolation across)."""
+    w = lookup.load().williams(90.0)
+    for friction in (0.2185, 0.2189, 0.1):
+        r = lookup.edge(friction, -1.0, -1.0)
+        assert r.x_reverse == pytest.approx(solve(-friction).x_reverse_hat * r.d0, rel=1e-12)
+    above = lookup.edge(abs(w.g_II) + 1e-3, -1.0, -1.0)
+    assert math.isinf(above.x_reverse) and not any("reverse" in n for n in above.notes)
+
+
+def test_reverse_slip_regime_is_physical():
+    """At 100 deg and |f| = 0.02 the outer field slips back inside 2c; with the slip zone's own field the
+    reverse slip still starts within 1.2 c (EdgeFields.reverse_slip_onset): a named regime, not an answer."""
+    r = lookup.edge(0.02, -1.0, -1.0, phi_deg=100.0)
+    assert r.regime == REVERSE_SLIP and "slips back" in r.reason
+    s = solve(-0.02, 100.0)
+    onset = s.fields.reverse_slip_onset(s.x_reverse_hat)
+    assert s.c_hat < onset < 1.2 * s.c_hat

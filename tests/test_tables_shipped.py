@@ -36,7 +36,7 @@ def test_regenerated_slice_matches(phi, index):
     """Recompute single nodes with the live solver at the default settings: identical to the shipped values."""
     i = DEFAULT.phi_degs.index(phi)
     fresh = node_values(DEFAULT, phi, index)
-    for name in ("lambda_s", "c_ratio", "gamma_c", "h0_c", "gamma", "h0_hat", "reverse_slip_inv"):
+    for name in ("lambda_s", "c_ratio", "gamma_c", "h0_c", "gamma", "h0_hat"):
         assert EDGE.data[name][i, index] == pytest.approx(fresh[name], rel=1e-12, abs=1e-300), name
 
 
