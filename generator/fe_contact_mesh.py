@@ -38,7 +38,7 @@ import numpy as np
 
 from .fe_mesh import Outline
 
-__all__ = ["smooth_graded_mesh", "ring_radii", "structured_radius"]
+__all__ = ["corner_zone", "counter_clockwise", "ring_radii", "smooth_graded_mesh", "structured_radius"]
 
 _N_ARC = 24
 _SWITCH = 4.0
@@ -126,8 +126,33 @@ def _split_edge(p: np.ndarray, q: np.ndarray, geom: Outline, grading: float, h_m
     return p + s[:-1, None] * direction
 
 
-def _corner_zone(x0: float, mirror: float, phi: float, grading: float, h_min: float, r_s: float):
-    """Structured log-polar grid about one corner: points, triangles, outer-ring indices."""
+def counter_clockwise(points: np.ndarray, tri: np.ndarray) -> np.ndarray:
+    """``tri`` with every triangle ordered counter-clockwise."""
+    d1, d2 = points[tri[:, 1]] - points[tri[:, 0]], points[tri[:, 2]] - points[tri[:, 0]]
+    flip = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0] < 0
+    tri = tri.copy()
+    tri[flip] = tri[flip][:, [0, 2, 1]]
+    return tri
+
+
+def corner_zone(x0: float, mirror: float, phi: float, grading: float, h_min: float, r_s: float):
+    """Structured log-polar grid about one corner (module docstring).
+
+    Parameters
+    ----------
+    x0, mirror : float
+        Corner at ``(x0, 0)``; the corner frame's ``x`` is ``mirror * (X - x0)``, ``y = Y``.
+    phi : float
+        Punch angle (radians): the grid covers ``-pi <= theta <= phi`` of the corner frame.
+    grading, h_min, r_s : float
+        Ring ratio minus one, core spacing, outer radius (absolute lengths).
+
+    Returns
+    -------
+    tuple
+        ``(points (n, 2), counter-clockwise triangles (m, 3), indices of the outermost ring)``;
+        point 0 is the corner.
+    """
     sectors = []
     for lo, hi in ((-math.pi, 0.0), (0.0, phi)):
         sectors.append(np.linspace(lo, hi, max(2, int(math.ceil((hi - lo) / grading))) + 1))
@@ -140,7 +165,7 @@ def _corner_zone(x0: float, mirror: float, phi: float, grading: float, h_min: fl
     fan = np.column_stack([np.zeros(m - 1, dtype=int), idx[0, :-1], idx[0, 1:]])
     a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, 1:].ravel(), idx[1:, :-1].ravel()
     tri = np.vstack([fan, np.column_stack([a, b, c]), np.column_stack([a, c, d])])
-    return pts, tri, idx[-1]
+    return pts, counter_clockwise(pts, tri), idx[-1]
 
 
 def _interior_candidates(geom: Outline, grading: float, h_min: float, r_s: float) -> np.ndarray:
@@ -259,7 +284,7 @@ def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-7):
     offset = 0
     for x0, mirror, phi in ((geom.x_left, 1.0, math.radians(geom.phi_left_deg)),
                             (geom.x_right, -1.0, math.radians(geom.phi_right_deg))):
-        pts, tri, rim = _corner_zone(x0, mirror, phi, grading, hm, r_s)
+        pts, tri, rim = corner_zone(x0, mirror, phi, grading, hm, r_s)
         zones.append((pts, tri + offset))
         rims.append(rim + offset)
         offset += len(pts)
@@ -293,10 +318,7 @@ def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-7):
     # global numbering: zone points first, then the Delaunay points that are not rim points
     glob = np.concatenate([np.concatenate(rims), offset + np.arange(len(outer_pts) - n_rim)])
     points = np.vstack([zone_pts, outer_pts[n_rim:]])
-    tri = np.vstack([z[1] for z in zones] + [glob[tri]])
-    d1, d2 = points[tri[:, 1]] - points[tri[:, 0]], points[tri[:, 2]] - points[tri[:, 0]]
-    flip = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0] < 0
-    tri[flip] = tri[flip][:, [0, 2, 1]]
+    tri = np.vstack([z[1] for z in zones] + [counter_clockwise(points, glob[tri])])
     on_contact = np.flatnonzero((points[:, 1] == 0.0) & (points[:, 0] >= geom.x_left) & (points[:, 0] <= geom.x_right))
     _check(points, tri, poly, on_contact, grading)
     return MeshTri(points.T.copy(), tri.T.copy())

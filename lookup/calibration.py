@@ -219,8 +219,10 @@ class Calibration:
     def paper_eq5(cls) -> "Calibration":
         """The square block's matrix as printed in the paper, eq. (5).
 
-        90-degree edge, ``lambda_I = 0.5445``, ``lambda_II = 0.9085``,
-        ``g_I = 0.543``, ``g_II = -0.219`` (paper, Sec. 2). The paper does not
+        90-degree edge. The paper prints ``lambda_I = 0.5445``, ``lambda_II = 0.9085``,
+        ``g_I = 0.543``, ``g_II = -0.219`` (Sec. 2), roundings of the exact values
+        stored here: with the rounded exponents ``a**(1 - lambda)`` in
+        :meth:`intensities` would make ``c/a`` drift with the size ``a``. The paper does not
         say which corner; its signs match slipzone's *trailing* corner. The
         matrix does not reproduce (``slipzone.generator.calibrate``): its level
         is that of ``P/a``, ``Q/a`` rather than ``P/2a``, ``Q/2a``, and its
@@ -231,10 +233,10 @@ class Calibration:
         return cls(
             matrix=np.array([[-0.157, 0.179], [-0.130, -0.274]]),
             phi_deg=90.0,
-            lambda_I=0.5445,
-            lambda_II=0.9085,
-            g_I=0.543,
-            g_II=-0.219,
+            lambda_I=_LAMBDA_I_90,
+            lambda_II=_LAMBDA_II_90,
+            g_I=_G_I_90,
+            g_II=_G_II_90,
             uncertainty=None,
             corner="trailing",
             source=_PAPER_SOURCE,

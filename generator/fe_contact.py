@@ -1,0 +1,461 @@
+"""Frictional (Coulomb) finite-element model of a punch on an elastically similar half-plane.
+
+Model
+-----
+The outline, loads and far field of the adhered calibration
+(:mod:`.fe_mesh`, :mod:`.fe_solve`, :mod:`.fe_fields`): unit load cases ``P``
+(compressive) and ``Q`` (on the punch in ``+X``, line of action in the
+interface) on the loaded punch edge, the half-plane truncated at ``R`` with
+the exact half-plane far field (Flamant force, couple and the interface
+shear's dipole) on the arc. Here with *linear* triangles on the jump-free
+meshes of :mod:`.fe_contact_mesh`: node-to-node Coulomb friction needs nodal
+forces that are the local traction times a positive weight, which P1 gives
+and the midside forces of P2 do not.
+
+Interface
+---------
+Every contact node is duplicated (punch side ``+``, half-plane side ``-``).
+The normal displacement is tied (``u_Y+ = u_Y-``), and the tangential jump is
+the nodal slip
+
+``h_i = u_X+ - u_X-`` (global ``X``; the slip of the punch relative to the half-plane).
+
+The nodal interface forces are those the punch exerts *on the half-plane*,
+``t_i`` (along ``+X``) and ``n_i`` (along ``+Y``; negative in compression),
+the consistent nodal loads of the traction ``(sigma_XY, sigma_YY)`` on the
+half-plane surface. With all slips zero the model is the monolithic adhered
+body. The body is factorised once; a slip ``h_j`` is an imposed jump, i.e. the
+load ``-K_punch[:, X_j] h_j`` on the monolithic body (``K_punch`` the stiffness
+of the punch's elements), so the interface forces are linear in the loads and
+the slips:
+
+``t = t_P P + t_Q Q + C_t h``,  ``n = n_P P + n_Q Q + C_n h``
+
+(:class:`InterfaceModel`; the far-field dipole is part of every column).
+
+Coulomb's law, with ``mu = |f|`` (the engineer's coefficient; the paper's
+signed ``f`` is ``-mu`` at a slipping 90-degree edge):
+
+* stick: ``h_i = 0`` and ``|t_i| <= -mu n_i``;
+* slip: ``t_i = -mu n_i sgn(h_i)``: the force on the half-plane points along
+  the punch's slip, i.e. the friction force on the punch opposes its slip.
+
+In a corner frame (:mod:`.calibrate`: trailing corner ``x = X - x_left``,
+leading corner ``x = x_right - X``) this is ``S = -f N`` with
+``sgn h = sgn S`` (paper eq. 6, PHYSICS.md note 4).
+
+:func:`coulomb` solves it for proportional loading (one step from zero; the
+problem is positively homogeneous, so the active set does not depend on the
+load level) by a primal-dual active-set iteration with an iteration cap and
+cycle detection.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .fe_fields import half_plane_far_field
+from .fe_mesh import Outline
+from .fe_solve import _edge_tractions, _facets
+
+_CHUNK = 64
+
+__all__ = [
+    "InterfaceModel",
+    "CornerSlip",
+    "FrictionSolution",
+    "elastic_parts",
+    "interface_response",
+    "interface_model",
+    "active_set",
+    "corner_slip",
+    "coulomb",
+    "adhered_p2",
+]
+
+
+@dataclass(frozen=True)
+class InterfaceModel:
+    """Linear response of the interface forces to the loads and the nodal slips.
+
+    Attributes
+    ----------
+    geom : Outline
+    mesh : skfem.MeshTri
+    x : numpy.ndarray
+        ``X`` of the contact nodes, increasing (``x[0] = x_left``, ``x[-1] = x_right``).
+    t_load, n_load : numpy.ndarray
+        ``(n, 2)``: nodal forces on the half-plane (``t`` along ``+X``, ``n``
+        along ``+Y``, negative in compression) of the unit loads ``P``, ``Q``
+        with every node stuck.
+    C_t, C_n : numpy.ndarray
+        ``(n, n)``: their change per unit nodal slip ``h_j`` (module docstring).
+    u_load : numpy.ndarray
+        ``(ndof, 2)`` P1 displacements of the unit loads, all stuck.
+    youngs, poisson : float
+        Elastic constants (plane strain).
+    imbalance : float
+        Largest relative net force or moment of the assembled unit loads.
+    """
+
+    geom: Outline
+    mesh: object = field(repr=False)
+    x: np.ndarray = field(repr=False)
+    t_load: np.ndarray = field(repr=False)
+    n_load: np.ndarray = field(repr=False)
+    C_t: np.ndarray = field(repr=False)
+    C_n: np.ndarray = field(repr=False)
+    u_load: np.ndarray = field(repr=False)
+    youngs: float = 1.0
+    poisson: float = 0.3
+    imbalance: float = 0.0
+
+
+def elastic_parts(mesh, youngs: float, poisson: float):
+    """P1 vector basis and the stiffness matrices of the punch (``Y > 0``) and half-plane (``Y < 0``) elements."""
+    from skfem import Basis, ElementTriP1, ElementVector, asm
+    from skfem.models.elasticity import lame_parameters, linear_elasticity
+
+    element = ElementVector(ElementTriP1())
+    form = linear_elasticity(*lame_parameters(youngs, poisson))
+    centroid_y = mesh.p[1, mesh.t].mean(axis=0)
+    upper = asm(form, Basis(mesh, element, elements=np.flatnonzero(centroid_y > 0.0), intorder=2)).tocsc()
+    lower = asm(form, Basis(mesh, element, elements=np.flatnonzero(centroid_y < 0.0), intorder=2)).tocsr()
+    return Basis(mesh, element, intorder=2), upper, lower
+
+
+def interface_response(basis, upper, lower, loads: np.ndarray, fixed: np.ndarray, nodes: np.ndarray):
+    """Factorise the adhered body once; interface forces of load columns and of unit nodal slips.
+
+    Parameters
+    ----------
+    basis, upper, lower
+        From :func:`elastic_parts`.
+    loads : numpy.ndarray
+        ``(ndof, k)`` equilibrated load vectors.
+    fixed : numpy.ndarray
+        Dofs held at zero (rigid-body motion only; they must carry no load).
+    nodes : numpy.ndarray
+        Contact nodes ``j`` (each on both the punch's and the half-plane's elements).
+
+    Returns
+    -------
+    u : numpy.ndarray
+        ``(ndof, k)`` displacements of the load columns (half-plane side at the contact).
+    t, n : numpy.ndarray
+        ``(len(nodes), k + len(nodes))``: forces on the half-plane at the contact nodes
+        (``X`` and ``Y``) of the load columns, then of a unit slip ``h_j`` at each node
+        (the load ``-K_punch[:, X_j]``, module docstring).
+    """
+    from scipy.sparse.linalg import splu
+
+    ix, iy = basis.nodal_dofs[0, nodes], basis.nodal_dofs[1, nodes]
+    free = np.setdiff1d(np.arange(basis.N), fixed)
+    lu = splu((upper + lower).tocsc()[free][:, free].tocsc())
+    lower_i = lower[np.concatenate([ix, iy])]
+
+    def response(rhs):
+        u = np.zeros((basis.N, rhs.shape[1]))
+        u[free] = lu.solve(rhs[free])
+        return u, lower_i @ u
+
+    u, first = response(loads)
+    # slip columns in chunks: only the interface reactions are kept
+    reaction = np.hstack([first] + [response(-upper[:, ix[k : k + _CHUNK]].toarray())[1]
+                                    for k in range(0, len(ix), _CHUNK)])
+    return u, reaction[: len(ix)], reaction[len(ix) :]
+
+
+def interface_model(geom: Outline, mesh, youngs: float = 1.0, poisson: float = 0.3) -> InterfaceModel:
+    """Factorise the adhered body once and compute the interface response (module docstring).
+
+    Parameters
+    ----------
+    geom : Outline
+    mesh : skfem.MeshTri
+        From :func:`.fe_contact_mesh.smooth_graded_mesh` (the contact must be a mesh line).
+    youngs, poisson : float
+        Young's modulus ``> 0`` and Poisson's ratio ``-1 < nu < 0.5``.
+
+    Raises
+    ------
+    ValueError
+        For bad elastic constants.
+    RuntimeError
+        If the assembled loads are out of balance (``> 1e-9`` relative).
+    """
+    if not (np.isfinite(youngs) and youngs > 0):
+        raise ValueError(f"youngs={youngs!r} must be finite and > 0")
+    if not (np.isfinite(poisson) and -1.0 < poisson < 0.5):
+        raise ValueError(f"poisson={poisson!r} must lie in -1 < poisson < 0.5")
+    from skfem import ElementTriP1, ElementVector, FacetBasis, LinearForm, asm
+    from skfem.helpers import dot
+
+    element = ElementVector(ElementTriP1())
+    basis, upper, lower = elastic_parts(mesh, youngs, poisson)
+    a, xc = geom.half_width, geom.centre
+    tol = 1e-12 * a
+    px, py = mesh.p
+    nodes = np.flatnonzero((np.abs(py) < tol) & (px > geom.x_left - tol) & (px < geom.x_right + tol))
+    nodes = nodes[np.argsort(px[nodes])]
+
+    def resultants(f):
+        fx, fy = f[basis.nodal_dofs[0]], f[basis.nodal_dofs[1]]
+        return np.array([fx.sum(), fy.sum(), np.sum((px - xc) * fy) - np.sum(py * fx)])
+
+    seg_p, seg_q = geom.loaded_segment()
+    direction = (seg_q - seg_p) / np.linalg.norm(seg_q - seg_p)
+
+    def on_loaded(x, y):
+        rel = np.stack([x - seg_p[0], y - seg_p[1]])
+        along = direction @ rel
+        across = np.abs(direction[0] * rel[1] - direction[1] * rel[0])
+        return (across < 1e-9 * a) & (along > -1e-9 * a) & (along < np.linalg.norm(seg_q - seg_p) + 1e-9 * a)
+
+    top = FacetBasis(mesh, element, facets=_facets(mesh, on_loaded), intorder=4)
+    arc = FacetBasis(mesh, element, facets=_facets(mesh, lambda x, y: y < -1e-9 * a), intorder=10)
+
+    def arc_load(fx, fy, moment, dipole):
+        def traction(v, w):
+            sxx, syy, sxy = half_plane_far_field(fx, fy, moment, dipole, w.x[0] - xc, w.x[1])
+            return dot(np.stack([sxx * w.n[0] + sxy * w.n[1], sxy * w.n[0] + syy * w.n[1]]), v)
+
+        return asm(LinearForm(traction), arc)
+
+    tractions = _edge_tractions(geom)
+    loads, imbalance = [], 0.0
+    for case in ("P", "Q"):
+        f = asm(LinearForm(lambda v, w, t=tractions[case]: dot(np.stack(t(*w.x)), v)), top)
+        rx, ry, moment = resultants(f)
+        f = f + arc_load(rx, ry, moment, 0.0)
+        imbalance = max(imbalance, float(np.max(np.abs(resultants(f))) / max(abs(rx), abs(ry), abs(moment) / a)))
+        loads.append(f)
+    dipole = arc_load(0.0, 0.0, 0.0, 1.0)
+    imbalance = max(imbalance, float(np.max(np.abs(resultants(dipole)))) * a)
+    if imbalance > 1e-9:
+        raise RuntimeError(f"assembled loads are out of balance by {imbalance:.3e} (relative)")
+    left = int(np.argmin(np.hypot(px - (xc - geom.radius), py)))
+    right = int(np.argmin(np.hypot(px - (xc + geom.radius), py)))
+    fixed = np.array([basis.nodal_dofs[0, left], basis.nodal_dofs[1, left], basis.nodal_dofs[1, right]])
+    u_first, t, n = interface_response(basis, upper, lower, np.column_stack(loads + [dipole]), fixed, nodes)
+    # far-field dipole D = int (X - X_c) S dX is part of each solution: D = L(u) / (1 - L(u_D))
+    first_moment = (px[nodes] - xc) @ t
+    d = np.delete(first_moment, 2) / (1.0 - first_moment[2])
+    t = np.delete(t, 2, axis=1) + np.outer(t[:, 2], d)
+    n = np.delete(n, 2, axis=1) + np.outer(n[:, 2], d)
+    u_load = u_first[:, :2] + np.outer(u_first[:, 2], d[:2])
+    return InterfaceModel(geom, mesh, px[nodes], t[:, :2], n[:, :2], t[:, 2:], n[:, 2:], u_load,
+                          float(youngs), float(poisson), imbalance)
+
+
+@dataclass(frozen=True)
+class CornerSlip:
+    """The slip zone at one corner of a frictional solution.
+
+    Distances are from the corner into the contact (the corner frame of
+    :mod:`.calibrate`), in the units of the outline (``a = 1`` for the
+    square block).
+
+    Attributes
+    ----------
+    name : str
+        ``"trailing"`` (``X = x_left``, behind a positive ``Q``) or ``"leading"``.
+    n_slip : int
+        Slipping nodes in the run that starts at the corner node (0 if the corner sticks).
+    c_node : float
+        Distance of the last node of that run (0 if none): the slip zone ends between
+        ``c_node`` and ``c_next``.
+    c_next : float
+        Distance of the first sticking node after the run.
+    c : float
+        Sub-element estimate of the slip-zone tip: the slip vanishes at a smooth
+        stick-slip transition like ``(c - x)**1.5`` (bounded, vanishing dislocation
+        density, paper Sec. 5), so ``|h|**(2/3)`` is extrapolated linearly to zero
+        from the last two slipping nodes, clipped to ``[c_node, c_next]``.
+    resolution : float
+        ``c_next - c_node``, the node spacing at the tip.
+    h0 : float
+        Slip of the corner node in the corner frame (``h_x = mirror * h_X``;
+        negative for the outward slip of a 90-degree edge).
+    """
+
+    name: str
+    n_slip: int
+    c_node: float
+    c_next: float
+    c: float
+    resolution: float
+    h0: float
+
+
+@dataclass(frozen=True)
+class FrictionSolution:
+    """Coulomb solution for one load ``(P, Q)`` and friction ``mu = |f|``.
+
+    Attributes
+    ----------
+    friction, P, Q : float
+    h, t, n : numpy.ndarray
+        Nodal slips and interface forces (conventions of :class:`InterfaceModel`).
+    slipping : numpy.ndarray
+        Boolean mask of slipping nodes.
+    iterations : int
+        Active-set iterations used.
+    corners : dict
+        ``{"trailing": CornerSlip, "leading": CornerSlip}``.
+    islands : int
+        Slipping nodes not in either corner's run (reverse slip zones).
+    compressive : bool
+        True if every contact node carries a compressive normal force (``n < 0``).
+    """
+
+    friction: float
+    P: float
+    Q: float
+    h: np.ndarray = field(repr=False)
+    t: np.ndarray = field(repr=False)
+    n: np.ndarray = field(repr=False)
+    slipping: np.ndarray = field(repr=False)
+    iterations: int
+    corners: dict
+    islands: int
+    compressive: bool
+
+
+def corner_slip(name: str, dist: np.ndarray, h_local: np.ndarray, slipping: np.ndarray) -> CornerSlip:
+    """Slip zone of the run of slipping nodes from the corner; ``dist``, ``h_local`` ordered from the corner."""
+    run = int(np.argmin(slipping)) if not slipping.all() else len(slipping)
+    if run == 0:
+        return CornerSlip(name, 0, 0.0, float(dist[1]), 0.0, float(dist[1]), 0.0)
+    c_node, c_next = float(dist[run - 1]), float(dist[run])
+    c = c_node
+    if run >= 2:
+        w1, w2 = np.abs(h_local[run - 2 : run]) ** (2.0 / 3.0)
+        if w1 > w2:
+            c = min(c_next, c_node + w2 * (c_node - dist[run - 2]) / (w1 - w2))
+    return CornerSlip(name, run, c_node, c_next, float(c), c_next - c_node, float(h_local[0]))
+
+
+def active_set(t0: np.ndarray, n0: np.ndarray, C_t: np.ndarray, C_n: np.ndarray, mu: float, max_iter: int = 100):
+    """Primal-dual active-set solution of node-to-node Coulomb friction with tied normals.
+
+    Parameters
+    ----------
+    t0, n0 : numpy.ndarray
+        Interface forces on the half-plane with every node stuck (``n0 < 0`` compressive).
+    C_t, C_n : numpy.ndarray
+        Their change per unit nodal slip.
+    mu : float
+        ``|f|``.
+    max_iter : int
+        Iteration cap.
+
+    Returns
+    -------
+    tuple
+        ``(h, t, n, slipping, iterations)``.
+
+    Raises
+    ------
+    RuntimeError
+        If the iteration revisits an active set (a cycle) or does not settle
+        within ``max_iter`` iterations.
+    """
+    tol = 1e-10 * np.max(np.abs(n0))
+    sign = np.sign(t0)
+    active = np.abs(t0) > -mu * n0 + tol
+    seen = set()
+    for iteration in range(1, max_iter + 1):
+        key = (active.tobytes(), (sign * active).tobytes())
+        if key in seen:
+            raise RuntimeError(f"active-set iteration cycles (iteration {iteration}, {active.sum()} slip nodes)")
+        seen.add(key)
+        idx = np.flatnonzero(active)
+        h = np.zeros_like(t0)
+        if idx.size:
+            s = sign[idx]
+            lhs = C_t[np.ix_(idx, idx)] + mu * s[:, None] * C_n[np.ix_(idx, idx)]
+            h[idx] = np.linalg.solve(lhs, -(t0[idx] + mu * s * n0[idx]))
+        t = t0 + C_t[:, idx] @ h[idx]
+        n = n0 + C_n[:, idx] @ h[idx]
+        wrong = active & (sign * h < 0.0)
+        outside = ~active & (np.abs(t) > mu * np.maximum(-n, 0.0) + tol)
+        if not (wrong.any() or outside.any()):
+            return h, t, n, active, iteration
+        active = active & ~wrong | outside
+        sign = np.where(outside, np.sign(t), sign)
+    raise RuntimeError(f"active-set iteration did not settle in max_iter={max_iter} iterations")
+
+
+def coulomb(model: InterfaceModel, friction: float, P: float, Q: float, max_iter: int = 100) -> FrictionSolution:
+    """Coulomb interface solution under proportional loading (module docstring).
+
+    Primal-dual active set: start from the nodes where the adhered forces
+    violate ``|t| <= -mu n``; solve the slip nodes' equations
+    ``t_i + mu s_i n_i = 0`` for their slips with the stick nodes' slips zero;
+    release the slip nodes whose slip opposes their assumed direction, add the
+    stick nodes outside the cone (with the direction of their force), repeat.
+
+    Parameters
+    ----------
+    model : InterfaceModel
+    friction : float
+        Coefficient of friction ``mu = |f| > 0``.
+    P : float
+        Normal load, ``> 0`` (compressive).
+    Q : float
+        Shear load on the punch along ``+X``, ``|Q| < friction * P``.
+    max_iter : int
+        Iteration cap.
+
+    Raises
+    ------
+    ValueError
+        For ``friction <= 0``, ``P <= 0`` or ``|Q| >= friction * P`` (gross sliding).
+    RuntimeError
+        If the iteration revisits an active set (a cycle) or does not settle
+        within ``max_iter`` iterations.
+    """
+    mu, P, Q = float(friction), float(P), float(Q)
+    if not (math.isfinite(mu) and mu > 0):
+        raise ValueError(f"friction={friction!r} must be a finite number > 0 (|f|)")
+    if not (math.isfinite(P) and P > 0):
+        raise ValueError(f"P={P!r} must be a finite number > 0 (compressive)")
+    if not (math.isfinite(Q) and abs(Q) < mu * P):
+        raise ValueError(f"Q={Q!r} must satisfy |Q| < friction*P = {mu * P!r} (else the contact slides)")
+    t0 = model.t_load @ np.array([P, Q])
+    n0 = model.n_load @ np.array([P, Q])
+    h, t, n, active, iteration = active_set(t0, n0, model.C_t, model.C_n, mu, max_iter)
+    x = model.x
+    g = model.geom
+    corners = {
+        "trailing": corner_slip("trailing", x - g.x_left, h, active),
+        "leading": corner_slip("leading", (g.x_right - x)[::-1], -h[::-1], active[::-1]),
+    }
+    islands = int(active.sum()) - corners["trailing"].n_slip - corners["leading"].n_slip
+    return FrictionSolution(mu, P, Q, h, t, n, active, iteration, corners, islands, bool(np.all(n < 0.0)))
+
+
+def adhered_p2(model: InterfaceModel):
+    """The all-stuck unit-load solutions as a :class:`.fe_solve.Solution` (P1 field written in P2 dofs).
+
+    The P2 interpolant of a P1 field is the field itself (midside values are
+    edge means), so :func:`.calibrate.interaction_intensities` applies
+    unchanged. Columns: ``P``, ``Q``.
+    """
+    from skfem import Basis, ElementTriP1, ElementTriP2, ElementVector
+
+    from .fe_solve import Solution
+
+    mesh = model.mesh
+    b1 = Basis(mesh, ElementVector(ElementTriP1()), intorder=1)
+    b2 = Basis(mesh, ElementVector(ElementTriP2()), intorder=1)
+    u2 = np.zeros((b2.N, model.u_load.shape[1]))
+    for c in (0, 1):
+        nodal = model.u_load[b1.nodal_dofs[c]]
+        u2[b2.nodal_dofs[c]] = nodal
+        u2[b2.facet_dofs[c]] = 0.5 * (nodal[mesh.facets[0]] + nodal[mesh.facets[1]])
+    return Solution(model.geom, mesh, u2, model.youngs, model.poisson, model.imbalance)

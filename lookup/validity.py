@@ -1,0 +1,208 @@
+"""Measured validity of the asymptotic slip zone: ``tables/validity.nc`` (numpy and netCDF4 only).
+
+The table (written by ``slipzone validate`` / ``benchmarks/validate.py``,
+:mod:`slipzone.generator.validate`) holds, for the square block of the
+paper's Fig. 3 under proportional loading, the slip-zone length of a
+frictional finite-element model that resolves the slip zone (converged over
+a mesh ladder) against the lookup's asymptotic one, over ``|f|`` and ``Q/P``,
+at both edges:
+
+``deviation = c_FE / c_lookup - 1``  (positive: the true slip zone is longer),
+
+with the FE's own uncertainty ``deviation_error``.
+
+Two ways of using it (:class:`ValidityTable`):
+
+* :meth:`ValidityTable.square_block`: the square block with slipzone's
+  calibration. Edge B at ``Q/P`` is edge A at ``-Q/P`` (mirror), so the
+  samples give the deviation of edge A on a grid of ``(|f|, Q/P)``; it is
+  interpolated bilinearly there and not extrapolated (NaN, "not measured").
+* :meth:`ValidityTable.envelope`: any edge with a body length ``a``, from
+  ``c/a`` alone: the largest ``|deviation|`` measured at or below that
+  ``c/a`` (a monotone envelope, interpolated in ``log c/a``; NaN above the
+  largest measured ``c/a``). The deviation is not a function of ``c/a`` alone
+  (it depends on the load mix too), so this is a conservative indication.
+
+:attr:`ValidityTable.c_over_a_max` is the ``c/a`` at which the envelope first
+reaches the table's ``deviation_tolerance`` (attribute of the file): the
+measured counterpart of the guessed :data:`slipzone.lookup.regimes.C_OVER_A_MAX`.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from .table_io import Table, read_table
+
+__all__ = ["KIND", "Validity", "ValidityTable", "load_validity", "shipped_validity"]
+
+KIND = "validity"
+"""``slipzone_table`` attribute of ``validity.nc``."""
+
+_NAN = float("nan")
+
+
+@dataclass(frozen=True)
+class Validity:
+    """Expected deviation of the asymptotic slip-zone length at one answer.
+
+    Attributes
+    ----------
+    expected_deviation : float
+        ``c_true / c_asymptote - 1`` expected from the FE measurements (signed
+        for :meth:`ValidityTable.square_block`, a magnitude for
+        :meth:`ValidityTable.envelope`); NaN where not measured.
+    uncertainty : float
+        The FE's uncertainty of that number (same interpolation).
+    within_tolerance : bool
+        ``|expected_deviation| <= tolerance``; False where not measured.
+    tolerance : float
+        The table's ``deviation_tolerance``.
+    basis : str
+        How it was obtained, in words.
+    """
+
+    expected_deviation: float
+    uncertainty: float
+    within_tolerance: bool
+    tolerance: float
+    basis: str
+
+
+class ValidityTable:
+    """Interpolators over a verified ``validity.nc`` (module docstring).
+
+    Parameters
+    ----------
+    table : Table
+        From :func:`slipzone.lookup.table_io.read_table` with kind ``"validity"``.
+
+    Raises
+    ------
+    ValueError
+        If the samples do not span at least two ``|f|`` and two ``Q/P`` (of edge A).
+    """
+
+    def __init__(self, table: Table) -> None:
+        self.table = table
+        d = table.data
+        self.tolerance = float(table.attrs["deviation_tolerance"])
+        friction, qp, edge = d["friction"], d["Q_over_P"], d["edge"]
+        dev, err, c = d["deviation"], d["deviation_error"], d["c_over_a_lookup"]
+        q_a = np.where(edge == 0, qp, -qp)  # Q/P seen by edge A (edge B is the mirror)
+        self.frictions = np.unique(friction)
+        self.q_over_ps = np.unique(np.round(q_a, 12))
+        if len(self.frictions) < 2 or len(self.q_over_ps) < 2:
+            raise ValueError(f"validity table {table.path!r} spans {len(self.frictions)} |f| and "
+                             f"{len(self.q_over_ps)} Q/P values; the lookup needs at least 2 of each")
+        shape = (len(self.frictions), len(self.q_over_ps))
+        total, count, e_total = np.zeros(shape), np.zeros(shape), np.zeros(shape)
+        i = np.searchsorted(self.frictions, friction)
+        j = np.searchsorted(self.q_over_ps, np.round(q_a, 12))
+        np.add.at(total, (i, j), dev)
+        np.add.at(e_total, (i, j), err)
+        np.add.at(count, (i, j), 1)
+        with np.errstate(invalid="ignore"):
+            self._grid = total / count
+            self._grid_error = e_total / count
+        order = np.argsort(c)
+        self._c = c[order]
+        self._envelope = np.maximum.accumulate(np.abs(dev[order]))
+        self._envelope_error = np.maximum.accumulate(err[order])
+        above = np.flatnonzero(self._envelope > self.tolerance)
+        if above.size == 0:
+            self.c_over_a_max = float(self._c[-1])
+        elif above[0] == 0:
+            self.c_over_a_max = 0.0
+        else:
+            k = above[0]
+            lo, hi = self._envelope[k - 1], self._envelope[k]
+            t = (self.tolerance - lo) / (hi - lo)
+            self.c_over_a_max = float(math.exp((1 - t) * math.log(self._c[k - 1]) + t * math.log(self._c[k])))
+
+    def _verdict(self, dev: float, err: float, basis: str) -> Validity:
+        ok = math.isfinite(dev) and abs(dev) <= self.tolerance
+        return Validity(float(dev), float(err), bool(ok), self.tolerance, basis)
+
+    def envelope(self, c_over_a: float) -> Validity:
+        """Largest measured ``|deviation|`` at or below ``c/a`` (module docstring).
+
+        Raises
+        ------
+        ValueError
+            For a ``c_over_a`` that is negative or not a number.
+        """
+        c = float(c_over_a)
+        if not (c >= 0.0):
+            raise ValueError(f"c_over_a={c_over_a!r} must be >= 0")
+        if c > self._c[-1]:
+            return self._verdict(_NAN, _NAN, f"c/a={c:.4g} beyond the largest measured c/a={self._c[-1]:.4g}: "
+                                             "not measured")
+        x = math.log(max(c, self._c[0]))
+        logs = np.log(self._c)
+        dev = float(np.interp(x, logs, self._envelope))
+        err = float(np.interp(x, logs, self._envelope_error))
+        return self._verdict(dev, err, f"envelope of the square-block FE measurements over c/a <= {c:.4g}")
+
+    def square_block(self, friction: float, Q_over_P: float, edge: str) -> Validity:
+        """Measured deviation of a square-block edge at ``(|f|, Q/P)`` (slipzone's calibration).
+
+        Parameters
+        ----------
+        friction : float
+            ``|f|``.
+        Q_over_P : float
+            Signed as in eq. (5) (``Q < 0`` grows edge A).
+        edge : {"A", "B"}
+
+        Raises
+        ------
+        ValueError
+            For an ``edge`` other than ``"A"``, ``"B"``.
+        """
+        if edge not in ("A", "B"):
+            raise ValueError(f"edge={edge!r} must be 'A' or 'B'")
+        mu, q = float(friction), float(Q_over_P) * (1.0 if edge == "A" else -1.0)
+        f, p = self.frictions, self.q_over_ps
+        if not (f[0] <= mu <= f[-1] and p[0] <= q <= p[-1]):
+            return self._verdict(_NAN, _NAN, f"(|f|, Q/P of edge A)=({mu:.4g}, {q:.4g}) outside the measured grid "
+                                             f"|f| in [{f[0]:g}, {f[-1]:g}], Q/P in [{p[0]:g}, {p[-1]:g}]: "
+                                             "not measured")
+        i = min(max(int(np.searchsorted(f, mu)) - 1, 0), len(f) - 2)
+        j = min(max(int(np.searchsorted(p, q)) - 1, 0), len(p) - 2)
+        s, t = (mu - f[i]) / (f[i + 1] - f[i]), (q - p[j]) / (p[j + 1] - p[j])
+        w = np.array([[(1 - s) * (1 - t), (1 - s) * t], [s * (1 - t), s * t]])
+
+        def bilinear(grid):
+            return float(np.sum(w * grid[i : i + 2, j : j + 2]))
+
+        return self._verdict(bilinear(self._grid), bilinear(self._grid_error),
+                             "square-block FE measurement, bilinear in (|f|, Q/P)")
+
+
+def load_validity(path: str | os.PathLike | None = None) -> ValidityTable:
+    """The verified validity table (default: the shipped ``slipzone/tables/validity.nc``).
+
+    Raises
+    ------
+    ValueError
+        Unreadable file, wrong kind or format, content-hash mismatch
+        (:func:`slipzone.lookup.table_io.read_table`).
+    """
+    if path is None:
+        from importlib import resources
+
+        with resources.as_file(resources.files("slipzone.tables") / "validity.nc") as shipped:
+            return ValidityTable(read_table(shipped, KIND))
+    return ValidityTable(read_table(path, KIND))
+
+
+@lru_cache(maxsize=1)
+def shipped_validity() -> ValidityTable:
+    """The shipped table, read and verified once (what the lookup's results carry)."""
+    return load_validity()

@@ -1,0 +1,84 @@
+"""The lookup's validity report from tables/validity.nc (slipzone.lookup.validity; issue 8)."""
+
+from __future__ import annotations
+
+import math
+import shutil
+from importlib import resources
+
+import netCDF4
+import numpy as np
+import pytest
+
+from slipzone import lookup
+from slipzone.lookup.validity import load_validity, shipped_validity
+
+
+@pytest.fixture(scope="module")
+def table():
+    return shipped_validity()
+
+
+def test_shipped_table_is_verified_and_tampering_detected(tmp_path, table):
+    assert table.table.attrs["slipzone_table"] == "validity"
+    with resources.as_file(resources.files("slipzone.tables") / "validity.nc") as path:
+        copy = tmp_path / "validity.nc"
+        shutil.copy(path, copy)
+    with netCDF4.Dataset(copy, "a") as ds:
+        ds["deviation"][0] = ds["deviation"][0] + 0.01
+    with pytest.raises(ValueError, match="content"):
+        load_validity(copy)
+
+
+def test_table_matches_the_current_lookup(table):
+    """Stored c_over_a_lookup is what the lookup answers now (the table is not stale)."""
+    d = table.table.data
+    for mu, qp, edge, c in zip(d["friction"], d["Q_over_P"], d["edge"], d["c_over_a_lookup"]):
+        e = getattr(lookup.square_block(float(mu), 1.0, float(qp), 1.0), "AB"[int(edge)])
+        assert e.c_over_a_proportional == pytest.approx(c, rel=1e-9)
+
+
+def test_grid_reproduces_the_samples_with_the_mirror(table):
+    """At grid nodes the interpolant returns the samples; edge B at Q/P is edge A at -Q/P."""
+    d = table.table.data
+    for mu, qp, edge, dev in zip(d["friction"], d["Q_over_P"], d["edge"], d["deviation"]):
+        v = table.square_block(float(mu), float(qp), "AB"[int(edge)])
+        # at Q = 0 the node holds the mean of the two (mirror-symmetric) corners
+        tol = 1e-12 if qp != 0.0 else 1e-3
+        assert v.expected_deviation == pytest.approx(dev, abs=tol)
+        assert v.within_tolerance == (abs(v.expected_deviation) <= table.tolerance)
+    a = table.square_block(0.47, -0.13, "A")
+    b = table.square_block(0.47, 0.13, "B")
+    assert a.expected_deviation == b.expected_deviation and math.isfinite(a.expected_deviation)
+
+
+def test_outside_the_measured_range_is_not_measured(table):
+    for v in (table.square_block(0.3, 0.0, "A"), table.square_block(0.5, -0.3, "A"), table.envelope(10.0)):
+        assert math.isnan(v.expected_deviation) and not v.within_tolerance and "not measured" in v.basis
+    with pytest.raises(ValueError, match="edge"):
+        table.square_block(0.5, 0.0, "C")
+    with pytest.raises(ValueError, match="c_over_a"):
+        table.envelope(-1.0)
+
+
+def test_envelope_is_monotone_and_defines_the_bound(table):
+    c = np.geomspace(1e-5, table.table.data["c_over_a_lookup"].max(), 200)
+    env = np.array([table.envelope(x).expected_deviation for x in c])
+    assert np.all(np.diff(env) >= -1e-15)
+    assert 0.0 < table.c_over_a_max
+    assert table.envelope(table.c_over_a_max).expected_deviation == pytest.approx(table.tolerance, rel=1e-9)
+    # every sample at or below the bound deviates by at most the tolerance
+    d = table.table.data
+    assert np.all(np.abs(d["deviation"][d["c_over_a_lookup"] <= table.c_over_a_max]) <= table.tolerance)
+
+
+def test_results_carry_the_validity(table):
+    r = lookup.square_block(0.5, 2.0, -0.2, 1.0)
+    for e in r.edges:
+        assert e.validity == table.square_block(0.5, -0.1, e.name)
+    eq5 = lookup.square_block(0.5, 1.0, 0.0, 1.0, lookup.Calibration.paper_eq5())
+    assert eq5.A.validity == table.envelope(eq5.A.c_over_a) and "envelope" in eq5.A.validity.basis
+    assert lookup.square_block(0.6, 1.0, 0.0, 1.0).A.validity is None  # adhered: no slip zone
+    e = lookup.edge(0.45, -1.0, -1.0, a=1.0)
+    assert e.validity == table.envelope(e.c_over_a)
+    assert lookup.edge(0.45, -1.0, -1.0).validity is None  # no body length
