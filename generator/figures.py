@@ -34,7 +34,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from slipzone import lookup
-from slipzone.lookup import C_OVER_A_MAX, Calibration, Tables
+from slipzone.lookup import Calibration, Tables, c_over_a_max
 
 from .solver import EdgeSolution, solve
 
@@ -62,7 +62,7 @@ _N_F = 200
 """Points in ``f`` of the curves drawn from the tables."""
 
 _C_OVER_A_TOP = 10.0
-"""Top of the ``c/a`` axis of Fig. 8: larger slip zones are far outside the model (``C_OVER_A_MAX``)."""
+"""Top of the ``c/a`` axis of Fig. 8: larger slip zones are far outside the model (``c_over_a_max()``)."""
 
 _Q_OVER_FP = np.linspace(-0.9, 0.9, 73)
 """Default abscissa ``Q/(fP)`` of Figs. 8, 9 (``|Q| < |f| P``: no gross sliding)."""
@@ -271,7 +271,8 @@ def _block_figure(frictions, q_over_fp, calibration, tables, attr: str, ylabel: 
         ax.plot(x[~grow], y[~grow], f"C{k}:", label=f"|f| = {mu:g}, receding (P, Q together)")
     if log:
         ax.set_yscale("log")
-        ax.axhline(C_OVER_A_MAX, color="grey", ls="--", lw=0.8, label=f"validity bound c/a = {C_OVER_A_MAX:g}")
+        bound = c_over_a_max()
+        ax.axhline(bound, color="grey", ls="--", lw=0.8, label=f"validity bound c/a = {bound:.3g} (validity.nc)")
         ax.set_ylim(top=_C_OVER_A_TOP)
     ax.set_xlabel("Q/(fP), f signed (> 0: Q < 0, edge A grows)")
     ax.set_ylabel(ylabel)
@@ -306,7 +307,7 @@ def fig8_block_slip_zone(frictions: tuple[float, ...] = (0.4, 0.45, 0.5),
     fig, ax
         Per friction two lines: ``|f| = <mu>`` for ``Q/(fP) >= 0`` (growing
         edge) and a dotted one for the receding edge under proportional
-        loading; the validity bound ``C_OVER_A_MAX``. NaN where the model has
+        loading; the validity bound ``c_over_a_max()``. NaN where the model has
         no slip zone (gross sliding, contact open); the axis stops at ``c/a = 10``.
     """
     return _block_figure(frictions, q_over_fp, calibration, tables, "c_over_a_proportional",

@@ -24,7 +24,7 @@ from importlib import resources
 from .calibration import Calibration
 from .edge import EdgeResult, EdgeTables, Williams
 from .interp import ArrayLike
-from .regimes import C_OVER_A_MAX, REGIME_FLAG, REGIMES
+from .regimes import REGIME_FLAG, REGIMES, c_over_a_max
 from .square_block import BlockEdge, SquareBlockResult, square_block_state
 from .table_io import Table, read_table
 
@@ -36,7 +36,7 @@ __all__ = [
     "SquareBlockResult",
     "Williams",
     "Table",
-    "C_OVER_A_MAX",
+    "c_over_a_max",
     "REGIMES",
     "REGIME_FLAG",
     "load",

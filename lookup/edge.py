@@ -52,13 +52,13 @@ from .checks import require_finite, require_friction, require_positive
 from .interp import ArrayLike, HermiteTable
 from .regimes import (
     ADHERED,
-    C_OVER_A_MAX,
     CONTACT_OPEN,
     EDGE_OPEN,
     REVERSE_SLIP,
     REVERSE_SLIP_FACTOR,
     SLIP_ZONE_TOO_LARGE,
     SLIPPING,
+    c_over_a_max,
 )
 from .table_io import Table
 from .validity import Validity, shipped_validity
@@ -317,7 +317,7 @@ class EdgeTables:
         a : float, optional
             Length of the body (in the units implied by the K's) over which the
             two-term field holds, e.g. the half-width of eq. (5). If given,
-            ``c/a > C_OVER_A_MAX`` is reported as ``slip-zone-too-large``.
+            ``c/a > c_over_a_max()`` is reported as ``slip-zone-too-large``.
 
         Returns
         -------
@@ -391,15 +391,16 @@ class EdgeTables:
                               "no single slip zone with stick beyond it (eq. 22)",
                               c_over_a=c / length if length is not None else _NAN, notes=tuple(notes), **values, **base)
         if length is None:
-            notes.append("no body length a given: c/a not checked against C_OVER_A_MAX")
+            notes.append("no body length a given: c/a not checked against c_over_a_max()")
             return EdgeResult(SLIPPING, f"friction={mu:.6g} < g_I={w.g_I:.6g}: slip zone c={c:.6g} at the edge",
                               notes=tuple(notes), **values, **base)
         c_over_a = c / length
         valid = shipped_validity().envelope(c_over_a)
-        if c_over_a > C_OVER_A_MAX:
-            return EdgeResult(SLIP_ZONE_TOO_LARGE, f"c/a={c_over_a:.6g} > C_OVER_A_MAX={C_OVER_A_MAX:g}: the slip "
+        bound = c_over_a_max()
+        if c_over_a > bound:
+            return EdgeResult(SLIP_ZONE_TOO_LARGE, f"c/a={c_over_a:.6g} > {bound:.4g} (measured, tables/validity.nc): the slip "
                               "zone reaches beyond the two-term asymptotic field", c_over_a=c_over_a,
                               notes=tuple(notes), validity=valid, **values, **base)
         return EdgeResult(SLIPPING, f"friction={mu:.6g} < g_I={w.g_I:.6g}: slip zone c/a={c_over_a:.6g} "
-                          f"<= {C_OVER_A_MAX:g}", c_over_a=c_over_a, notes=tuple(notes), validity=valid,
+                          f"<= {bound:.4g}", c_over_a=c_over_a, notes=tuple(notes), validity=valid,
                           **values, **base)

@@ -18,7 +18,7 @@ __all__ = [
     "REVERSE_SLIP_FACTOR",
     "REGIMES",
     "REGIME_FLAG",
-    "C_OVER_A_MAX",
+    "c_over_a_max",
 ]
 
 SLIPPING = "slipping"
@@ -34,7 +34,7 @@ the asymptotic region and the model does not apply."""
 GROSS_SLIDING = "gross-sliding"
 """``|Q| >= |f| P``: the whole contact slides (no edge solution)."""
 SLIP_ZONE_TOO_LARGE = "slip-zone-too-large"
-"""``c/a > C_OVER_A_MAX`` (or ``c`` unbounded): the slip zone reaches out of the
+"""``c/a > c_over_a_max()`` (or ``c`` unbounded): the slip zone reaches out of the
 region where the two adhered Williams terms describe the field."""
 
 REVERSE_SLIP = "reverse-slip"
@@ -53,18 +53,19 @@ REGIMES = (SLIPPING, ADHERED, EDGE_OPEN, CONTACT_OPEN, GROSS_SLIDING, SLIP_ZONE_
 REGIME_FLAG = {name: i for i, name in enumerate(REGIMES)}
 """Integer flag of each regime (position in :data:`REGIMES`)."""
 
-C_OVER_A_MAX = 0.1
-"""Largest slip-zone length ``c/a`` (``a`` = half-width of the body, the length
-of eq. 5) for which the edge model is reported as valid.
+def c_over_a_max() -> float:
+    """Largest slip-zone length ``c/a`` for which the edge model is reported as valid.
 
-Choice: the model replaces the body by the two-term adhered Williams field
-(eqs. 1, 3), which the paper finds accurate only for ``c/a << 1`` (Sec. 7,
-Fig. 8). At the 270-degree corner the first neglected term of the expansion
-is the root of eq. (2) with the next-smallest real part, ``lambda = 1.629 +-
-0.231i`` (symmetric family; ``lambda = 1`` of the antisymmetric family carries
-no stress), so relative to the ``K_II0`` term it decays only like
-``(x/a)**0.72``: about 0.19 times its coefficient ratio at ``x = 0.1 a``. The
-bound is set there, an order of magnitude below the body size. It is a
-placeholder to be replaced by a validity table from a finite-element study;
-it is stored as the attribute ``c_over_a_max`` of ``square_block.nc``.
-"""
+    ``a`` is the half-width of the body, the length of eq. (5). *Measured*, not
+    chosen: the ``c/a`` at which the largest deviation of the asymptote from the
+    frictional finite-element model of the square block (``tables/validity.nc``,
+    :mod:`slipzone.lookup.validity`, issue 8) first reaches the table's tolerance
+    (10 %). The deviation depends on ``|f|`` and ``Q/P`` as well as on ``c/a``
+    (it is a finite-body effect: at ``|f| = 0.4``, ``Q = 0`` the block's slip zone
+    is 16 % shorter at ``c/a = 0.09``), so the bound is the envelope over all
+    measured cases. It is stored as the attribute ``c_over_a_max`` of
+    ``square_block.nc``.
+    """
+    from .validity import shipped_validity
+
+    return shipped_validity().c_over_a_max

@@ -25,7 +25,7 @@ Two ways of using it (:class:`ValidityTable`):
 
 :attr:`ValidityTable.c_over_a_max` is the ``c/a`` at which the envelope first
 reaches the table's ``deviation_tolerance`` (attribute of the file): the
-measured counterpart of the guessed :data:`slipzone.lookup.regimes.C_OVER_A_MAX`.
+bound that :func:`slipzone.lookup.regimes.c_over_a_max` returns.
 """
 
 from __future__ import annotations

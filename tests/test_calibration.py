@@ -28,10 +28,13 @@ def _williams_args():
 
 
 def test_paper_eq5_is_the_printed_matrix():
-    """Eq. (5) as printed, with the Sec. 2 exponents and shear ratios."""
+    """Eq. (5) as printed; exponents and shear ratios the exact values whose roundings Sec. 2 prints."""
     p = Calibration.paper_eq5()
     assert np.array_equal(p.matrix, [[-0.157, 0.179], [-0.130, -0.274]])
-    assert (p.lambda_I, p.lambda_II, p.g_I, p.g_II, p.phi_deg) == (0.5445, 0.9085, 0.543, -0.219, 90.0)
+    assert (round(p.lambda_I, 4), round(p.lambda_II, 4), round(p.g_I, 3), round(p.g_II, 3), p.phi_deg) == (
+        0.5445, 0.9085, 0.543, -0.219, 90.0)
+    w = williams(90.0)
+    assert (p.lambda_I, p.lambda_II, p.g_I, p.g_II) == pytest.approx((w.lambda_I, w.lambda_II, w.g_I, w.g_II), abs=1e-15)
     assert p.uncertainty is None and "not reproduced" in p.source.lower()
 
 

@@ -78,8 +78,8 @@ def test_own_calibration_recovers_the_synthetic_matrix(own):
 
 
 def test_own_calibration_example_prints_the_lookup(own):
-    """The printed edge state is lookup.edge of the printed intensities (a = 2 mm, |f| = 0.45)."""
-    res = lookup.edge(0.45, _num(own, "K_I0"), _num(own, "K_II0"), phi_deg=90.0, a=2.0)
+    """The printed edge state is lookup.edge of the printed intensities (a = 2 mm, |f| = 0.5)."""
+    res = lookup.edge(0.5, _num(own, "K_I0"), _num(own, "K_II0"), phi_deg=90.0, a=2.0)
     assert own["edge.regime"] == res.regime == "slipping"
     for key, attr in (("d0_mm", "d0"), ("c_mm", "c"), ("c_over_a", "c_over_a"), ("K_s", "K_s"),
                       ("lambda_s", "lambda_s")):

@@ -13,7 +13,6 @@ from slipzone.generator.solver import solve
 from slipzone.lookup.regimes import (
     REVERSE_SLIP,
     ADHERED,
-    C_OVER_A_MAX,
     CONTACT_OPEN,
     EDGE_OPEN,
     SLIP_ZONE_TOO_LARGE,
@@ -125,7 +124,7 @@ def test_regimes_each_reached_with_reason():
     assert co.regime == CONTACT_OPEN and "opens" in co.reason
     assert co.x_open == pytest.approx(2.0 ** (1.0 / (w.lambda_II - w.lambda_I)))
     big = lookup.edge(0.45, -1.0, -1.0, a=0.01)
-    assert big.regime == SLIP_ZONE_TOO_LARGE and big.c_over_a > C_OVER_A_MAX and "C_OVER_A_MAX" in big.reason
+    assert big.regime == SLIP_ZONE_TOO_LARGE and big.c_over_a > lookup.c_over_a_max() and "validity.nc" in big.reason
     assert lookup.edge(0.45, -1.0, -1.0, a=1.0).regime == SLIPPING
     assert lookup.edge(0.45, -1.0, 0.0).regime == SLIP_ZONE_TOO_LARGE
     assert "a given" in lookup.edge(0.45, -1.0, -1.0).notes[-1]

@@ -13,7 +13,6 @@ from slipzone.generator.solver import solve
 from slipzone.lookup import Calibration
 from slipzone.lookup.regimes import (
     ADHERED,
-    C_OVER_A_MAX,
     CONTACT_OPEN,
     EDGE_OPEN,
     GROSS_SLIDING,
@@ -92,7 +91,7 @@ def test_receding_edge_is_history_dependent():
 @pytest.mark.parametrize(
     "friction, qp, edge, regime",
     [
-        (0.45, -0.05, "A", SLIPPING),
+        (0.5, -0.05, "A", SLIPPING),
         (0.6, 0.1, "A", ADHERED),
         (0.3, 0.0, "A", SLIP_ZONE_TOO_LARGE),
         (0.53, -0.5, "A", CONTACT_OPEN),
@@ -106,7 +105,7 @@ def test_each_regime_reached_with_reason(friction, qp, edge, regime):
     e = getattr(lookup.square_block(friction, 2.0, 2.0 * qp, 1.0), edge)
     assert e.regime == regime and e.reason
     if regime == SLIP_ZONE_TOO_LARGE:
-        assert e.c_over_a > C_OVER_A_MAX
+        assert e.c_over_a > lookup.c_over_a_max()
     if regime == GROSS_SLIDING:
         assert "slides" in e.reason and e.state is None
 

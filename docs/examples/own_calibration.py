@@ -65,7 +65,7 @@ for i in range(2):
         print(f"matrix[{i}][{j}] = {cal.matrix[i, j]:.12g}")
         print(f"uncertainty[{i}][{j}] = {cal.uncertainty[i, j]:.3g}")
 
-FRICTION, P, Q = 0.45, 150.0, -10.0  # |f|; N/mm; N/mm, Q signed as in eq. (5)
+FRICTION, P, Q = 0.5, 150.0, -10.0  # |f|; N/mm; N/mm, Q signed as in eq. (5)
 
 
 def check(matrix: np.ndarray) -> lookup.EdgeResult:

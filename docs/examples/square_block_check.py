@@ -16,7 +16,7 @@ Every number printed is what :func:`slipzone.lookup.square_block` returns
 """
 
 from slipzone import lookup
-from slipzone.lookup import C_OVER_A_MAX, Calibration
+from slipzone.lookup import Calibration, c_over_a_max
 
 FRICTION = 0.45  # engineer's coefficient |f| (the paper's signed f = -0.45)
 P = 200.0        # N/mm, compressive normal load per unit thickness
@@ -43,6 +43,6 @@ for name, cal in (("paper_eq5", Calibration.paper_eq5()), ("slipzone_fe", Calibr
     print(f"{name}.growing.K_s_MPa_mm = {grow.K_s_hat * p_mean * A ** (1.0 - s.lambda_s):.12g}")
     print(f"{name}.growing.lambda_s = {s.lambda_s:.12g}")
     print(f"{name}.growing.c_rel_error = {s.c_rel_error:.3g}")
-    verdict = "inside" if grow.c_over_a <= C_OVER_A_MAX else "OUTSIDE"
+    verdict = "inside" if grow.c_over_a <= c_over_a_max() else "OUTSIDE"
     print(f"    slip zone c = {grow.c_over_a * A:.4g} mm, c/a = {grow.c_over_a:.4g}: {verdict} the validity "
-          f"bound c/a <= {C_OVER_A_MAX:g}; N ~ K_s x**({s.lambda_s:.4f} - 1) at the corner")
+          f"bound c/a <= {c_over_a_max():.3g}; N ~ K_s x**({s.lambda_s:.4f} - 1) at the corner")
