@@ -63,6 +63,8 @@ def _check(args: argparse.Namespace) -> int:
             "c_over_a_proportional": e.c_over_a_proportional, "K_s_hat_proportional": e.K_s_hat_proportional,
             "c_over_a_P_first": e.c_over_a_P_first, "history_dependent": e.history_dependent, "reason": e.reason,
             "notes": list(e.state.notes) if e.state is not None else [],
+            "fe_deviation": e.validity.expected_deviation if e.validity is not None else float("nan"),
+            "fe_deviation_basis": e.validity.basis if e.validity is not None else "",
         })
     if args.json:
         out = {"friction": res.friction, "P": P, "Q": Q, "a": a, "Q_over_P": Q / P,
@@ -77,11 +79,13 @@ def _check(args: argparse.Namespace) -> int:
     print(f"  friction |f| = {res.friction:g}, P = {P:g}, Q = {Q:g}, a = {a:g}, Q/P = {Q / P:g}, "
           f"Q/(fP) = {Q / (-res.friction * P):g} (paper's signed f = -|f|, Figs. 8, 9)")
     print("  Q signed as in eq. (5): Q < 0 (Q/(fP) > 0) grows edge A, Q > 0 grows edge B (its mirror)")
-    print(f"  {'edge':4s} {'role':9s} {'regime':20s} {'c/a':>12s} {'K_s a^(ls-1)/(P/2a)':>20s}")
+    print(f"  {'edge':4s} {'role':9s} {'regime':20s} {'c/a':>12s} {'K_s a^(ls-1)/(P/2a)':>20s} {'FE dev. of c':>13s}")
     for r in rows:
         c = "history" if r["history_dependent"] else f"{r['c_over_a']:.6g}"
         k = "history" if r["history_dependent"] else f"{r['K_s_hat']:.6g}"
-        print(f"  {r['edge']:4s} {r['role']:9s} {r['regime']:20s} {c:>12s} {k:>20s}")
+        dev = "-" if r["fe_deviation"] != r["fe_deviation"] else f"{100 * r['fe_deviation']:+.1f} %"
+        print(f"  {r['edge']:4s} {r['role']:9s} {r['regime']:20s} {c:>12s} {k:>20s} {dev:>13s}")
+    print("  FE dev. of c: expected c_true/c - 1 of the asymptote, from the frictional FE study (tables/validity.nc)")
     for r in rows:
         print(f"  {r['edge']}: {r['reason']}")
         for note in r["notes"]:

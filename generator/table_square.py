@@ -6,7 +6,7 @@ state of **edge A** (the edge the calibration describes; conventions in
 the lookup itself (:meth:`slipzone.lookup.Tables.square_block`) on the edge
 tables just written, so the two can never disagree. Edge B is the same table
 at ``-Q/P``. Nothing here calls the solver; the consistency with the live
-solver is a test (``tests/test_tables_square.py``).
+solver is a test (``tests/test_tables_machinery.py::test_square_table_is_the_lookup_on_the_edge_table``).
 
 The calibration is an explicit, recorded parameter: its ``to_dict`` is stored
 as JSON in the global attribute ``calibration`` (default: slipzone's

@@ -25,6 +25,7 @@ from .calibration import Calibration
 from .edge import EdgeResult, EdgeTables, Williams
 from .interp import ArrayLike
 from .regimes import REGIME_FLAG, REGIMES, c_over_a_max
+from .validity import Validity, ValidityTable, load_validity
 from .square_block import BlockEdge, SquareBlockResult, square_block_state
 from .table_io import Table, read_table
 
@@ -37,6 +38,9 @@ __all__ = [
     "Williams",
     "Table",
     "c_over_a_max",
+    "load_validity",
+    "Validity",
+    "ValidityTable",
     "REGIMES",
     "REGIME_FLAG",
     "load",

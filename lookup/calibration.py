@@ -23,6 +23,7 @@ Pure numpy and the standard library (this is runtime code).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -178,8 +179,13 @@ class Calibration:
             raise ValueError(f"P={P!r} must be > 0 (compressive normal load)")
         if a <= 0.0:
             raise ValueError(f"a={a!r} must be > 0 (half the contact width)")
-        k = self.matrix @ np.array([P, Q]) / (2.0 * a)
-        return float(k[0] * a ** (1.0 - self.lambda_I)), float(k[1] * a ** (1.0 - self.lambda_II))
+        with np.errstate(over="ignore", invalid="ignore"):
+            k = self.matrix @ np.array([P, Q]) / (2.0 * a)
+            out = (float(k[0] * a ** (1.0 - self.lambda_I)), float(k[1] * a ** (1.0 - self.lambda_II)))
+        if not all(map(math.isfinite, out)):
+            raise ValueError(f"P={P!r}, Q={Q!r}, a={a!r} give non-finite intensities {out}: loads or size out of "
+                             "the floating-point range")
+        return out
 
     @classmethod
     def square_block(cls, corner: str = "trailing") -> "Calibration":

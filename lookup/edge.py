@@ -343,8 +343,11 @@ class EdgeTables:
                               "the edge separates", **base)
         if k2 > 0.0:
             x_open = (-k1 / k2) ** (1.0 / dl)
-            return EdgeResult(CONTACT_OPEN, f"K_I0/K_II0={k1 / k2:.6g} < 0: N changes sign at x={x_open:.6g}, "
-                              "the contact opens inside the asymptotic region (no real d0, eq. 12)",
+            where = ("inside the body (x < a)" if length is not None and x_open < length else
+                     "beyond the body (x > a): the asymptote's two terms no longer describe it there"
+                     if length is not None else "(compare with the body size)")
+            return EdgeResult(CONTACT_OPEN, f"K_I0/K_II0={k1 / k2:.6g} < 0: the contact opens: the adhered asymptote's N changes sign "
+                              f"at x={x_open:.6g} {where}; no real d0 (eq. 12), the model does not apply",
                               x_open=x_open, **base)
         d0 = math.inf if k2 == 0.0 else (k1 / k2) ** (1.0 / dl)
         if k2 != 0.0 and not 0.0 < d0 < math.inf:

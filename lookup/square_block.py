@@ -46,6 +46,15 @@ __all__ = ["BlockEdge", "SquareBlockResult", "square_block_state"]
 _NAN = float("nan")
 
 
+def _check_calibration(tables: EdgeTables, cal: Calibration) -> None:
+    """The calibration's stored Williams data must be those of its edge angle (to the paper's rounding)."""
+    w = tables.williams(cal.phi_deg)
+    for name, tol in (("lambda_I", 5e-4), ("lambda_II", 5e-4), ("g_I", 5e-3), ("g_II", 5e-3)):
+        if abs(getattr(cal, name) - getattr(w, name)) > tol:
+            raise ValueError(f"calibration {name}={getattr(cal, name)!r} is not that of phi_deg={cal.phi_deg} "
+                             f"({getattr(w, name):.6g}, tolerance {tol:g})")
+
+
 @lru_cache(maxsize=1)
 def _default_calibration() -> Calibration:
     """slipzone's square-block calibration, built once (it is immutable)."""
@@ -199,6 +208,7 @@ def square_block_state(
     Q = require_finite("Q", Q)
     a = require_positive("a", a)
     cal = _default_calibration() if calibration is None else calibration
+    _check_calibration(tables, cal)
     if abs(Q) >= mu * P:
         reason = f"|Q|={abs(Q):.6g} >= friction*P={mu * P:.6g}: the whole contact slides"
         edges = [BlockEdge(n, GROSS_SLIDING, reason, False, False, _NAN, _NAN, _NAN, _NAN, _NAN, None) for n in "AB"]

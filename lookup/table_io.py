@@ -124,7 +124,10 @@ def read_table(path: str | os.PathLike, kind: str) -> Table:
         ``kind`` table, has another :data:`TABLE_FORMAT`, or its content hash
         does not match (hand-edited or corrupted).
     """
-    path = os.fspath(path)
+    try:
+        path = os.fspath(path)
+    except TypeError:
+        raise ValueError(f"table path must be a str or path-like, got {path!r}") from None
     try:
         ds = netCDF4.Dataset(path, "r")
     except (OSError, RuntimeError) as exc:

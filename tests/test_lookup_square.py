@@ -169,3 +169,12 @@ def test_any_finite_input_in_range_gives_a_regime_and_finite_numbers(friction, P
 def test_any_non_positive_or_non_finite_load_raises(P):
     with pytest.raises(ValueError, match="P="):
         lookup.square_block(0.45, P, 0.1, 1.0)
+
+
+def test_calibration_of_another_angle_is_refused():
+    """A calibration whose stored exponents are not those of its edge angle is an error, not silently ignored."""
+    m = Calibration.square_block().matrix
+    w90 = williams(90.0)
+    wrong = Calibration(m, 120.0, w90.lambda_I, w90.lambda_II, w90.g_I, w90.g_II, None, "trailing", "test")
+    with pytest.raises(ValueError, match="lambda_I"):
+        lookup.square_block(0.2, 1.0, -0.1, 1.0, wrong)
