@@ -36,7 +36,7 @@ import math
 
 import numpy as np
 
-from .fe_mesh import Outline
+from .fe_mesh import Outline, _inside
 
 __all__ = ["corner_zone", "counter_clockwise", "ring_radii", "smooth_graded_mesh", "structured_radius"]
 
@@ -85,17 +85,6 @@ def structured_radius(geom: Outline) -> float:
 
 def _corner_distance(geom: Outline, pts: np.ndarray) -> np.ndarray:
     return np.min(np.linalg.norm(pts[:, None, :] - geom.punch[None, :2], axis=-1), axis=1)
-
-
-def _inside(poly: np.ndarray, pts: np.ndarray) -> np.ndarray:
-    """Even-odd point-in-polygon test, vectorised over points."""
-    x, y = pts[:, 0:1], pts[:, 1:2]
-    x1, y1 = poly[:, 0], poly[:, 1]
-    x2, y2 = np.roll(x1, -1), np.roll(y1, -1)
-    crosses = (y1 > y) != (y2 > y)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        xint = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
-    return np.count_nonzero(crosses & (x < xint), axis=1) % 2 == 1
 
 
 def _split_edge(p: np.ndarray, q: np.ndarray, geom: Outline, grading: float, h_min: float) -> np.ndarray:
