@@ -77,7 +77,7 @@ def _check(args: argparse.Namespace) -> int:
              else "slipzone's finite-element calibration (Calibration.square_block)")
     print(f"slipzone check: square block of side 2a (paper Fig. 3), calibration: {which}")
     print(f"  friction |f| = {res.friction:g}, P = {P:g}, Q = {Q:g}, a = {a:g}, Q/P = {Q / P:g}, "
-          f"Q/(fP) = {Q / (-res.friction * P):g} (paper's signed f = -|f|, Figs. 8, 9)")
+          f"Q/(fP) = {Q / (-res.friction * P) + 0.0:g} (paper's signed f = -|f|, Figs. 8, 9)")
     print("  Q signed as in eq. (5): Q < 0 (Q/(fP) > 0) grows edge A, Q > 0 grows edge B (its mirror)")
     print(f"  {'edge':4s} {'role':9s} {'regime':20s} {'c/a':>12s} {'K_s a^(ls-1)/(P/2a)':>20s} {'FE dev. of c':>13s}")
     for r in rows:

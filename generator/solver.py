@@ -166,7 +166,9 @@ class EdgeSolution:
     lambda_s, lambda_I, lambda_II, g_I, g_II : float
         Eigen-solutions (eqs. 2-4).
     c0_hat, c_hat, c_ratio : float
-        ``c0/d0`` (eq. 27), ``c/d0`` and ``c/c0``.
+        ``c0/d0`` (eq. 27), ``c/d0`` and ``c/c0``. For an adhered edge ``c = c0 = 0``
+        and ``c_ratio`` is NaN (0/0); its limit as ``f -> -g_I`` from the slipping
+        side is finite (2.82 at 90 deg) and is what the tables store at that node.
     gamma : float
         ``K_s / (K_I0 d0**(lambda_I - lambda_s))`` (eqs. 25, 29).
     h0_hat : float
