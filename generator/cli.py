@@ -80,12 +80,17 @@ def _check(args: argparse.Namespace) -> int:
           f"Q/(fP) = {Q / (-res.friction * P) + 0.0:g} (paper's signed f = -|f|, Figs. 8, 9)")
     print("  Q signed as in eq. (5): Q < 0 (Q/(fP) > 0) grows edge A, Q > 0 grows edge B (its mirror)")
     print(f"  {'edge':4s} {'role':9s} {'regime':20s} {'c/a':>12s} {'K_s a^(ls-1)/(P/2a)':>20s} {'FE dev. of c':>13s}")
+    outside = False
     for r in rows:
-        c = "history" if r["history_dependent"] else f"{r['c_over_a']:.6g}"
-        k = "history" if r["history_dependent"] else f"{r['K_s_hat']:.6g}"
+        mark = "" if r["regime"] in ("slipping", "adhered") else "*"
+        outside = outside or (bool(mark) and r["c_over_a"] == r["c_over_a"])
+        c = "history" if r["history_dependent"] else f"{r['c_over_a']:.6g}{mark}"
+        k = "history" if r["history_dependent"] else f"{r['K_s_hat']:.6g}{mark}"
         dev = "-" if r["fe_deviation"] != r["fe_deviation"] else f"{100 * r['fe_deviation']:+.1f} %"
         print(f"  {r['edge']:4s} {r['role']:9s} {r['regime']:20s} {c:>12s} {k:>20s} {dev:>13s}")
     print("  FE dev. of c: expected c_true/c - 1 of the asymptote, from the frictional FE study (tables/validity.nc)")
+    if outside:
+        print("  *: the asymptote's value in a regime the model does not treat: not a design answer")
     for r in rows:
         print(f"  {r['edge']}: {r['reason']}")
         for note in r["notes"]:
