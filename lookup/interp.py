@@ -169,7 +169,11 @@ class HermiteTable:
             Query outside ``[x[0], x[-1]]`` or not finite, naming the value and the range.
         """
         if type(x) is not float and type(x) is not int:
-            xq = np.asarray(x, dtype=float)
+            try:
+                xq = np.asarray(x, dtype=float)
+            except (TypeError, ValueError):
+                raise ValueError(f"{self.xname}={x!r} must be a real number or array of real numbers "
+                                 f"in [{self.lo:.12g}, {self.hi:.12g}]") from None
             if xq.ndim:
                 if xq.size and not (self.lo <= xq.min() and xq.max() <= self.hi):  # NaN fails both
                     bad = xq[~((xq >= self.lo) & (xq <= self.hi))]
