@@ -180,7 +180,10 @@ def _invert(rho: np.ndarray, contour: Contour, g: np.ndarray) -> np.ndarray:
 
 
 def _check_rho(rho) -> np.ndarray:
-    arr = np.asarray(rho, dtype=float)
+    try:
+        arr = np.asarray(rho, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"rho = x/xi must be a positive real number or array, got {rho!r}") from None
     if not np.all(np.isfinite(arr) & (arr > 0)):
         bad = arr[~(np.isfinite(arr) & (arr > 0))].flat[0]
         raise ValueError(f"rho = x/xi must be finite and > 0, got {bad!r}")
