@@ -16,7 +16,7 @@ Prints two tables and writes their data as JSON for the charts
   own estimate above tolerance) or failed (raised; the message is printed)
   (:mod:`slipzone.generator.fig_stability`).
 
-Full run: about 2 minutes on one core; ``--quick``: about 10 s.
+Full run: about 3 minutes on one core (the paper's scheme goes to n = 2560); ``--quick``: a few seconds.
 """
 
 from __future__ import annotations

@@ -94,7 +94,7 @@ def speed_settings(quick: bool) -> dict:
         return {"f_values": (-0.4,), "resolutions": {"chebyshev": (20, 80, 320), "wiener-hopf": (1, 2)},
                 "repeats": 1}
     return {"f_values": (-0.5, -0.4, -0.3, -0.2, -0.1),
-            "resolutions": {"chebyshev": (20, 40, 80, 160, 320, 640, 1280), "wiener-hopf": (1, 2, 3),
+            "resolutions": {"chebyshev": (10, 20, 40, 80, 160, 320, 640, 1280, 2560), "wiener-hopf": (1, 2, 3),
                             "hp": (6, 8, 10, 12)},
             "repeats": 3}
 
