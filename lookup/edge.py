@@ -82,10 +82,13 @@ def x_reverse_hat_outer(f: ArrayLike, w: "Williams") -> ArrayLike:
     only for ``f > g_II`` (``|f| < |g_II|``); ``inf`` otherwise. The slip zone's own field is
     neglected (``slipzone.generator.solver.reverse_slip_onset``, same formula).
     """
+    expo = 1.0 / (w.lambda_II - w.lambda_I)
+    if isinstance(f, (float, int)):  # the scalar hot path of edge(), without numpy overhead
+        return (-(w.g_I - f) / (w.g_II - f)) ** expo if f > w.g_II else math.inf
     f_arr = np.asarray(f, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = -(w.g_I - f_arr) / (w.g_II - f_arr)
-        out = np.where(f_arr > w.g_II, np.abs(ratio) ** (1.0 / (w.lambda_II - w.lambda_I)), np.inf)
+        out = np.where(f_arr > w.g_II, np.abs(ratio) ** expo, np.inf)
     return out if out.ndim else float(out)
 
 

@@ -165,7 +165,7 @@ def _validity(cal: Calibration, friction: float, q_over_p: float, name: str, sta
     if state.regime not in (SLIPPING, SLIP_ZONE_TOO_LARGE) or not math.isfinite(state.c):
         return None
     table = shipped_validity()
-    if cal == Calibration.square_block("trailing"):
+    if cal is _default_calibration() or cal == _default_calibration():
         return table.square_block(friction, q_over_p, name)
     return table.envelope(state.c)
 

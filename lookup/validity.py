@@ -112,6 +112,7 @@ class ValidityTable:
             self._grid_error = e_total / count
         order = np.argsort(c)
         self._c = c[order]
+        self._log_c = np.log(self._c)
         self._envelope = np.maximum.accumulate(np.abs(dev[order]))
         self._envelope_error = np.maximum.accumulate(err[order])
         above = np.flatnonzero(self._envelope > self.tolerance)
@@ -144,9 +145,8 @@ class ValidityTable:
             return self._verdict(_NAN, _NAN, f"c/a={c:.4g} beyond the largest measured c/a={self._c[-1]:.4g}: "
                                              "not measured")
         x = math.log(max(c, self._c[0]))
-        logs = np.log(self._c)
-        dev = float(np.interp(x, logs, self._envelope))
-        err = float(np.interp(x, logs, self._envelope_error))
+        dev = float(np.interp(x, self._log_c, self._envelope))
+        err = float(np.interp(x, self._log_c, self._envelope_error))
         return self._verdict(dev, err, f"envelope of the square-block FE measurements over c/a <= {c:.4g}")
 
     def square_block(self, friction: float, Q_over_P: float, edge: str) -> Validity:
@@ -176,10 +176,10 @@ class ValidityTable:
         i = min(max(int(np.searchsorted(f, mu)) - 1, 0), len(f) - 2)
         j = min(max(int(np.searchsorted(p, q)) - 1, 0), len(p) - 2)
         s, t = (mu - f[i]) / (f[i + 1] - f[i]), (q - p[j]) / (p[j + 1] - p[j])
-        w = np.array([[(1 - s) * (1 - t), (1 - s) * t], [s * (1 - t), s * t]])
 
         def bilinear(grid):
-            return float(np.sum(w * grid[i : i + 2, j : j + 2]))
+            g = grid[i : i + 2, j : j + 2].tolist()
+            return (1 - s) * ((1 - t) * g[0][0] + t * g[0][1]) + s * ((1 - t) * g[1][0] + t * g[1][1])
 
         return self._verdict(bilinear(self._grid), bilinear(self._grid_error),
                              "square-block FE measurement, bilinear in (|f|, Q/P)")
