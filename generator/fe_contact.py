@@ -59,7 +59,7 @@ import numpy as np
 
 from .fe_fields import half_plane_far_field
 from .fe_mesh import Outline
-from .fe_solve import _edge_tractions, _facets
+from .fe_solve import edge_tractions, facets_where
 
 _CHUNK = 64
 
@@ -215,8 +215,8 @@ def interface_model(geom: Outline, mesh, youngs: float = 1.0, poisson: float = 0
         across = np.abs(direction[0] * rel[1] - direction[1] * rel[0])
         return (across < 1e-9 * a) & (along > -1e-9 * a) & (along < np.linalg.norm(seg_q - seg_p) + 1e-9 * a)
 
-    top = FacetBasis(mesh, element, facets=_facets(mesh, on_loaded), intorder=4)
-    arc = FacetBasis(mesh, element, facets=_facets(mesh, lambda x, y: y < -1e-9 * a), intorder=10)
+    top = FacetBasis(mesh, element, facets=facets_where(mesh, on_loaded), intorder=4)
+    arc = FacetBasis(mesh, element, facets=facets_where(mesh, lambda x, y: y < -1e-9 * a), intorder=10)
 
     def arc_load(fx, fy, moment, dipole):
         def traction(v, w):
@@ -225,7 +225,7 @@ def interface_model(geom: Outline, mesh, youngs: float = 1.0, poisson: float = 0
 
         return asm(LinearForm(traction), arc)
 
-    tractions = _edge_tractions(geom)
+    tractions = edge_tractions(geom)
     loads, imbalance = [], 0.0
     for case in ("P", "Q"):
         f = asm(LinearForm(lambda v, w, t=tractions[case]: dot(np.stack(t(*w.x)), v)), top)

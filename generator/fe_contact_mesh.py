@@ -36,7 +36,7 @@ import math
 
 import numpy as np
 
-from .fe_mesh import Outline, _inside
+from .fe_mesh import Outline, inside_polygon
 
 __all__ = ["corner_zone", "counter_clockwise", "ring_radii", "smooth_graded_mesh", "structured_radius"]
 
@@ -290,7 +290,7 @@ def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-7):
     contact = contact[beyond(contact)]
     fixed = np.vstack([zone_pts[np.concatenate(rims)], boundary, contact])
     cand = _interior_candidates(geom, grading, hm, r_rim)
-    cand = cand[_inside(poly, cand)]
+    cand = cand[inside_polygon(poly, cand)]
     size = np.maximum(grading * _corner_distance(geom, cand), hm)
     segs_a = np.vstack([poly, geom.punch[:1]])
     segs_b = np.vstack([np.roll(poly, -1, axis=0), geom.punch[1:2]])
@@ -303,7 +303,7 @@ def smooth_graded_mesh(geom: Outline, grading: float, h_min: float = 1e-7):
     rim_owner = np.concatenate([np.zeros(len(rims[0]), int), np.ones(len(rims[1]), int), np.full(len(outer_pts) - n_rim, -1)])
     owners = rim_owner[tri]
     in_zone = (owners[:, 0] >= 0) & (owners[:, 0] == owners[:, 1]) & (owners[:, 1] == owners[:, 2])
-    tri = tri[~in_zone & _inside(poly, outer_pts[tri].mean(axis=1))]
+    tri = tri[~in_zone & inside_polygon(poly, outer_pts[tri].mean(axis=1))]
     # global numbering: zone points first, then the Delaunay points that are not rim points
     glob = np.concatenate([np.concatenate(rims), offset + np.arange(len(outer_pts) - n_rim)])
     points = np.vstack([zone_pts, outer_pts[n_rim:]])

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import Delaunay
 
-__all__ = ["Outline", "outline", "graded_mesh", "wedge_mesh"]
+__all__ = ["Outline", "outline", "graded_mesh", "wedge_mesh", "inside_polygon"]
 
 _MAX_REFINE = 200
 
@@ -155,7 +155,7 @@ def outline(vertices, radius_factor: float = 40.0, loaded_edge: int | None = Non
     return Outline(v, float(radius), int(loaded_edge), phi_left, phi_right)
 
 
-def _inside(poly: np.ndarray, pts: np.ndarray) -> np.ndarray:
+def inside_polygon(poly: np.ndarray, pts: np.ndarray) -> np.ndarray:
     """Even-odd point-in-polygon test, vectorised over points."""
     x, y = pts[:, 0:1], pts[:, 1:2]
     x1, y1 = poly[:, 0], poly[:, 1]
@@ -218,7 +218,7 @@ def _coarse_mesh(poly: np.ndarray, size, inner=None) -> tuple[np.ndarray, np.nda
     gx = gx + 0.5 * grid_h * (np.arange(gx.shape[0])[:, None] % 2)
     cand.append(np.column_stack([gx.ravel(), gy.ravel()]))
     cand = np.vstack(cand)
-    cand = cand[_inside(poly, cand)]
+    cand = cand[inside_polygon(poly, cand)]
     h_c = size(cand)
     keep = _segment_distance(poly, cand) > 0.6 * h_c
     if inner is not None:
@@ -232,7 +232,7 @@ def _coarse_mesh(poly: np.ndarray, size, inner=None) -> tuple[np.ndarray, np.nda
     points = np.vstack([boundary, inner_pts] + ([np.asarray(kept)] if kept else []))
     tri = Delaunay(points).simplices
     cent = points[tri].mean(axis=1)
-    tri = tri[_inside(poly, cent)]
+    tri = tri[inside_polygon(poly, cent)]
     e = np.sort(np.vstack([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
     edges, counts = np.unique(e, axis=0, return_counts=True)
     mesh_boundary = {tuple(x) for x in edges[counts == 1]}

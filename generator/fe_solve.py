@@ -34,7 +34,7 @@ import numpy as np
 from .fe_fields import half_plane_far_field
 from .fe_mesh import Outline
 
-__all__ = ["CASES", "Solution", "solve", "interface_moments"]
+__all__ = ["CASES", "Solution", "solve", "interface_moments", "edge_tractions", "facets_where"]
 
 CASES = ("P", "Q", "M")
 _FACET_ORDER = 10
@@ -81,7 +81,7 @@ class Solution:
         return lam * tr + 2 * mu * grad[0, 0], lam * tr + 2 * mu * grad[1, 1], mu * (grad[0, 1] + grad[1, 0])
 
 
-def _edge_tractions(geom: Outline):
+def edge_tractions(geom: Outline):
     """Traction per unit length of each unit case on the loaded edge, as functions of ``(X, Y)``."""
     p, q = geom.loaded_segment()
     length = float(np.linalg.norm(q - p))
@@ -99,7 +99,8 @@ def _edge_tractions(geom: Outline):
     }
 
 
-def _facets(mesh, predicate) -> np.ndarray:
+def facets_where(mesh, predicate) -> np.ndarray:
+    """Boundary facets of ``mesh`` whose midpoint ``(X, Y)`` satisfies ``predicate(X, Y)``."""
     bf = mesh.boundary_facets()
     mid = mesh.p[:, mesh.facets[:, bf]].mean(axis=1)
     return bf[predicate(mid[0], mid[1])]
@@ -174,8 +175,8 @@ def solve(geom: Outline, mesh, youngs: float = 1.0, poisson: float = 0.3, far_fi
         across = np.abs(direction[0] * rel[1] - direction[1] * rel[0])
         return (across < tol) & (along > -tol) & (along < np.linalg.norm(seg_q - seg_p) + tol)
 
-    top = FacetBasis(mesh, element, facets=_facets(mesh, on_loaded), intorder=_FACET_ORDER)
-    arc_facets = _facets(mesh, lambda x, y: y < -tol)
+    top = FacetBasis(mesh, element, facets=facets_where(mesh, on_loaded), intorder=_FACET_ORDER)
+    arc_facets = facets_where(mesh, lambda x, y: y < -tol)
     arc = FacetBasis(mesh, element, facets=arc_facets, intorder=_FACET_ORDER)
     xc = geom.centre
 
@@ -188,7 +189,7 @@ def solve(geom: Outline, mesh, youngs: float = 1.0, poisson: float = 0.3, far_fi
         return asm(LinearForm(traction), arc)
 
     loads, imbalance = [], 0.0
-    for traction in _edge_tractions(geom).values():
+    for traction in edge_tractions(geom).values():
         f = asm(LinearForm(lambda v, w, t=traction: dot(np.stack(t(*w.x)), v)), top)
         rx, ry, moment = _resultants(basis, f, xc)
         if far_field == "exact":

@@ -273,9 +273,9 @@ def _check_f(f: float, phi_deg: float) -> float:
         raise ValueError(f"f must be a real number, got {f!r}") from None
     if not math.isfinite(value):
         raise ValueError(f"f={f!r} is not finite; f is the signed coefficient of friction, f < 0 at a slipping edge")
-    w = eigen.williams(phi_deg)
     if value < 0.0:
         return value
+    w = eigen.williams(phi_deg)
     raise ValueError(
         f"f={value!r}: a slipping edge of angle {phi_deg} deg slips outwards, so f must be negative "
         f"(f < 0; the edge adheres for f <= -g_I = {-w.g_I:.6f}); pass the signed f of the paper's Fig. 1(b)"
